@@ -1,0 +1,238 @@
+"""The assessment of one frame (CONTRACT.md output) as typed objects, drained from a model."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import clingo
+
+from .reasoner import Model
+from .units import metres, score
+
+SymbolType = clingo.SymbolType
+
+
+def text(symbol: clingo.Symbol) -> str:
+    """A term as the contract writes it: strings bare, e.g. gap(v1,v3), change_lane(-2,-1,gap(v1,v3))."""
+    kind = symbol.type
+    if kind == SymbolType.String:
+        return symbol.string
+    if kind == SymbolType.Number:
+        return str(symbol.number)
+    if kind == SymbolType.Function:
+        args = ",".join(text(a) for a in symbol.arguments)
+        if not symbol.name:
+            return f"({args})"
+        return f"{symbol.name}({args})" if symbol.arguments else symbol.name
+    return str(symbol)
+
+
+def value(symbol: clingo.Symbol) -> Any:
+    if symbol.type == SymbolType.Number:
+        return symbol.number
+    if symbol.type == SymbolType.Function and not symbol.arguments and symbol.name in ("true", "false"):
+        return symbol.name == "true"
+    return text(symbol)
+
+
+@dataclass(frozen=True)
+class Gap:
+    lane: int
+    rear: str
+    front: str
+    size: float
+
+
+@dataclass(frozen=True)
+class Relation:
+    id: str
+    long: str
+    lane: str | None
+    order: int | None
+
+
+@dataclass(frozen=True)
+class LaneChange:
+    from_lane: int
+    to_lane: int
+    location: dict
+    target_position: float | None
+
+    def to_dict(self) -> dict:
+        return {"from": self.from_lane, "to": self.to_lane, "location": self.location,
+                "target_position": self.target_position}
+
+
+@dataclass(frozen=True)
+class Position:
+    id: str
+    lane: int
+    x: float
+    y: float
+    speed: float
+    length: float
+    width: float
+
+
+@dataclass
+class View:
+    entities: list[str] = field(default_factory=list)
+    gaps: list[Gap] = field(default_factory=list)
+    relations: list[Relation] = field(default_factory=list)
+    fluents: list[dict] = field(default_factory=list)
+    events: list[str] = field(default_factory=list)
+    lane_changes: list[LaneChange] = field(default_factory=list)
+    positions: list[Position] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        return {
+            "entities": self.entities,
+            "gaps": [asdict(g) for g in self.gaps],
+            "relations": [asdict(r) for r in self.relations],
+            "fluents": self.fluents,
+            "events": self.events,
+            "lane_changes": [c.to_dict() for c in self.lane_changes],
+            "positions": [asdict(p) for p in self.positions],
+        }
+
+
+@dataclass(frozen=True)
+class Divergence:
+    kind: str
+    element: str
+    priority: int
+
+
+@dataclass
+class Awareness:
+    l1: float = 1.0
+    l2: float = 1.0
+    l3: float = 1.0
+    divergences: list[Divergence] = field(default_factory=list)
+    attention_target: str | None = None
+    fixated: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        return {"l1": self.l1, "l2": self.l2, "l3": self.l3,
+                "divergences": [asdict(d) for d in self.divergences],
+                "attention_target": self.attention_target, "fixated": self.fixated}
+
+
+@dataclass
+class Assessment:
+    frame: int
+    t: float
+    world: View
+    driver: View
+    awareness: Awareness
+    stale: bool = False        # True: the previous assessment, carried because this frame was late
+    late: bool = False
+
+    def to_dict(self) -> dict:
+        out = {"frame": self.frame, "t": self.t, "world": self.world.to_dict(),
+               "driver": self.driver.to_dict(), "awareness": self.awareness.to_dict()}
+        if self.stale or self.late:
+            out["stale"] = self.stale
+            out["late"] = self.late
+        return out
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict(), ensure_ascii=False, separators=(",", ":"), allow_nan=False)
+
+
+# ---------------------------------------------------------------------------
+# Draining a model.
+
+def _location(loc: clingo.Symbol) -> dict:
+    kind = loc.name
+    args = loc.arguments
+    if kind == "gap":
+        return {"kind": "gap", "rear": text(args[0]), "front": text(args[1])}
+    if kind == "behind":
+        return {"kind": "behind", "rear": text(args[0])}
+    if kind == "ahead":
+        return {"kind": "ahead", "front": text(args[0])}
+    return {"kind": "empty", "lane": args[0].number}
+
+
+def element_text(kind: str, element: clingo.Symbol) -> str:
+    if element.type == SymbolType.String:
+        return element.string
+    if element.name == "change_lane":   # change_lane(ego,L1,L2,Loc) -> change_lane(L1,L2,Loc)
+        _, l1, l2, loc = element.arguments
+        return f"change_lane({text(l1)},{text(l2)},{text(loc)})"
+    return text(element)
+
+
+def drain(model: Model, frame: int, t: float, dimensions: dict[str, tuple[float, float]]) -> Assessment:
+    views = {"world": View(), "driver": View()}
+    stations: dict[tuple[str, str], int] = {}
+    for s in model.get("at"):
+        w, e, lane, x, y, v, _ = s.arguments
+        eid = e.string
+        stations[(w.name, eid)] = x.number
+        length, width = dimensions.get(eid, (0.0, 0.0))
+        views[w.name].positions.append(Position(eid, lane.number, metres(x.number), metres(y.number),
+                                                metres(v.number), length, width))
+    for s in model.get("vehicle"):
+        views[s.arguments[0].name].entities.append(s.arguments[1].string)
+
+    lanes: dict[tuple[str, clingo.Symbol], int] = {}
+    for s in model.get("gap_lane"):
+        lanes[(s.arguments[0].name, s.arguments[1])] = s.arguments[2].number
+    for s in model.get("gap_size"):
+        w, g, size, _ = s.arguments
+        rear, front = g.arguments
+        views[w.name].gaps.append(Gap(lanes[(w.name, g)], rear.string, front.string, metres(size.number)))
+
+    rel: dict[tuple[str, str], dict] = {}
+    for name in ("rel_long", "rel_lane", "rel_order"):
+        for s in model.get(name):
+            w, e, r, _ = s.arguments
+            entry = rel.setdefault((w.name, e.string), {"long": None, "lane": None, "order": None})
+            key = name[4:]
+            entry[key] = r.number if key == "order" else r.name
+    for (w, eid), entry in rel.items():
+        views[w].relations.append(Relation(eid, entry["long"], entry["lane"], entry["order"]))
+
+    for s in model.get("holds_at"):
+        w, f, v, _ = s.arguments
+        views[w.name].fluents.append({"fluent": text(f), "value": value(v)})
+    fixated = []
+    for s in model.get("occurs_at"):
+        w, e, _ = s.arguments
+        views[w.name].events.append(text(e))
+        if w.name == "driver" and e.name == "sense":
+            fixated.append(e.arguments[0].string)
+
+    for s in model.get("possible"):
+        w, c, _ = s.arguments
+        _, l1, l2, loc = c.arguments
+        target = model.assignment.get(clingo.Function("target", [w, c]))
+        views[w.name].lane_changes.append(LaneChange(
+            l1.number, l2.number, _location(loc), None if target is None else metres(target)))
+
+    divergences = [Divergence(s.arguments[0].name, element_text(s.arguments[0].name, s.arguments[1]),
+                              s.arguments[2].number) for s in model.get("divergence")]
+    divergences.sort(key=lambda d: (-d.priority, d.kind, d.element))
+    scores = {s.arguments[0].name: score(s.arguments[1].number) for s in model.get("score")}
+
+    for w, view in views.items():
+        view.entities.sort()
+        view.gaps.sort(key=lambda g: (g.lane, stations.get((w, g.rear), 0), g.rear, g.front))
+        view.relations.sort(key=lambda r: r.id)
+        view.fluents.sort(key=lambda f: f["fluent"])
+        view.events.sort()
+        view.lane_changes.sort(key=lambda c: (c.to_lane, c.target_position if c.target_position is not None else 0.0,
+                                              json.dumps(c.location, sort_keys=True)))
+        view.positions.sort(key=lambda p: p.id)
+
+    awareness = Awareness(
+        l1=scores.get("l1", 1.0), l2=scores.get("l2", 1.0), l3=scores.get("l3", 1.0),
+        divergences=divergences,
+        attention_target=divergences[0].element if divergences else None,
+        fixated=sorted(fixated),
+    )
+    return Assessment(frame, t, views["world"], views["driver"], awareness)

@@ -1,0 +1,565 @@
+"""Studies: assess many recordings in parallel and summarise every take-over in one table.
+
+Each recording (a JSON-lines scenario or a bag; `situ.sources.read_records` dispatches on the file
+kind) is one Dask task. A task assesses its drive frame by frame with the pipeline, writes the
+assessments to ``DIR/drives/<name>.jsonl`` and returns the summary rows of its take-overs; the
+client gathers the rows into ``DIR/summary.parquet`` and ``DIR/summary.csv``. A drive that fails
+(unreadable file, bad frame) is a row with its error and does not stop the others.
+
+A take-over episode starts at a frame whose input ``automation.takeover_request`` is true after a
+frame where it was false (or at the first frame) and lasts until the next such frame or the end of
+the drive. Per episode (times in seconds after the TOR):
+
+- ``takeover_time``: TOR -> the first frame whose world events contain ``takeover_manual``;
+- ``lane_change_time``: TOR -> the first world event ``change_lane(ego,L1,L2,Loc)``;
+- ``left_lane_fixation_time``: TOR -> the first frame at which the driver fixated (awareness
+  ``fixated``) a vehicle whose world relation lane is ``left``;
+- ``relevant_fixation_times``: per task-relevant vehicle (world relation lane same/left/right and
+  within ``RELEVANT_RANGE`` metres of the ego car at the TOR) the time to its first fixation
+  (JSON object, null for never), with their count, mean and max;
+- L1/L2/L3 minimum and mean, and the divergences (distinct kind/element pairs, counts per kind)
+  over the window from the TOR frame to the lane-change frame (both included; to the end of the
+  episode when there is no lane change);
+- ``lane_change_in_projection``: the executed change's from/to lanes were among the world
+  ``lane_changes`` of a frame between the TOR and the change (``..._location_in_projection``: with
+  the same location too; ``lane_change_in_driver_projection``: in the driver's view).
+
+A drive without a TOR gives one row whose window is the whole drive.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import re
+import sys
+import time
+import uuid
+from collections import Counter
+from pathlib import Path
+from typing import Any, Iterable, Iterator
+
+RELEVANT_RANGE = 100.0  # metres from the ego car (centre to centre) for a task-relevant vehicle
+RECORDING_SUFFIXES = (".jsonl", ".ndjson", ".bag", ".mcap", ".db3")
+DIVERGENCE_KINDS = (
+    "unperceived_vehicle",
+    "forgotten_vehicle",
+    "position_error",
+    "wrong_lane",
+    "phantom_gap",
+    "impossible_lane_change",
+    "missed_lane_change",
+)
+SUMMARY_COLUMNS = [
+    "drive", "path", "status", "error", "frames", "duration",
+    "tor_index", "tor_frame", "tor_t",
+    "takeover_t", "takeover_time",
+    "lane_change_t", "lane_change_time", "lane_change_from", "lane_change_to", "lane_change_location",
+    "lane_change_in_projection", "lane_change_location_in_projection", "lane_change_in_driver_projection",
+    "left_lane_fixation_time",
+    "relevant_vehicles", "relevant_fixated", "relevant_fixation_mean", "relevant_fixation_max",
+    "relevant_fixation_times",
+    "window_start_t", "window_end_t", "window_frames",
+    "l1_min", "l1_mean", "l2_min", "l2_mean", "l3_min", "l3_mean",
+    "divergences", "divergence_frames", "divergence_kinds",
+    *[f"div_{k}" for k in DIVERGENCE_KINDS],
+]
+_INT_COLUMNS = [
+    "frames", "tor_index", "tor_frame", "lane_change_from", "lane_change_to", "relevant_vehicles",
+    "relevant_fixated", "window_frames", "divergences", "divergence_frames",
+    *[f"div_{k}" for k in DIVERGENCE_KINDS],
+]
+_BOOL_COLUMNS = [
+    "lane_change_in_projection", "lane_change_location_in_projection", "lane_change_in_driver_projection",
+]
+_STR_COLUMNS = [
+    "drive", "path", "status", "error", "lane_change_location", "relevant_fixation_times", "divergence_kinds",
+]
+_CHANGE_LANE = re.compile(r"^change_lane\(\s*ego\s*,\s*(-?\d+)\s*,\s*(-?\d+)\s*(?:,\s*(.*))?\)$")
+
+
+# --------------------------------------------------------------------------- inputs
+
+
+def discover_inputs(inputs: Iterable[str | os.PathLike]) -> list[Path]:
+    """The recordings named on the command line; a directory stands for the recordings in it
+    (a ROS 2 bag directory, one with metadata.yaml, is one recording)."""
+    found: list[Path] = []
+    for item in inputs:
+        p = Path(item)
+        if p.is_dir() and not (p / "metadata.yaml").exists():
+            inner = sorted(
+                q for q in p.iterdir()
+                if (q.is_file() and q.name.endswith(RECORDING_SUFFIXES))
+                or (q.is_dir() and (q / "metadata.yaml").exists())
+            )
+            found.extend(inner)
+        else:
+            found.append(p)  # missing files become error rows, not a crash
+    return found
+
+
+def drive_name(path: Path) -> str:
+    name = path.name
+    for suffix in RECORDING_SUFFIXES:
+        if name.endswith(suffix):
+            return name[: -len(suffix)] or name
+    return path.stem or name
+
+
+def drive_names(paths: list[Path]) -> list[str]:
+    """One unique, file-system-safe name per recording (the file name without its suffix)."""
+    names: list[str] = []
+    seen: Counter[str] = Counter()
+    for p in paths:
+        base = re.sub(r"[^A-Za-z0-9._-]+", "_", drive_name(p)) or "drive"
+        seen[base] += 1
+        names.append(base if seen[base] == 1 else f"{base}-{seen[base]}")
+    return names
+
+
+def read_records(path: str | os.PathLike) -> Iterator[dict]:
+    """The records of a recording (situ.sources.read_records dispatches on the file kind)."""
+    from situ.sources import read_records as _read
+
+    return _read(path)
+
+
+# --------------------------------------------------------------------------- per-frame digest
+
+
+def _location_str(loc: Any) -> str | None:
+    """A lane-change location as the event spells it: gap(R,F), behind(R), ahead(F), empty."""
+    if loc is None:
+        return None
+    if isinstance(loc, str):
+        return loc.replace(" ", "")
+    kind = loc.get("kind")
+    if kind == "gap":
+        return f"gap({loc.get('rear')},{loc.get('front')})"
+    if kind == "behind":
+        return f"behind({loc.get('rear')})"
+    if kind == "ahead":
+        return f"ahead({loc.get('front')})"
+    return str(kind)
+
+
+def parse_change_lane(event: str) -> tuple[int, int, str | None] | None:
+    """(from, to, location) of an ego lane-change event string, else None."""
+    m = _CHANGE_LANE.match(event.replace(" ", ""))
+    if not m:
+        return None
+    return int(m.group(1)), int(m.group(2)), (m.group(3) or None)
+
+
+def digest(record: dict, assessment: dict) -> dict:
+    """The few facts of one frame the summary needs (keeps a long drive small in memory)."""
+    world = assessment.get("world") or {}
+    driver = assessment.get("driver") or {}
+    aw = assessment.get("awareness") or {}
+    ego = record.get("ego") or {}
+    ego_pos = ego.get("position") or [None]
+    xs = {v.get("ID"): (v.get("position") or [None])[0] for v in record.get("vehicles") or []}
+    if not xs:  # fall back to the world view's positions
+        xs = {p.get("id"): p.get("x") for p in world.get("positions") or []}
+
+    def changes(view: dict) -> list[tuple[int, int, str | None]]:
+        return [(c.get("from"), c.get("to"), _location_str(c.get("location"))) for c in view.get("lane_changes") or []]
+
+    return {
+        "frame": assessment.get("frame"),
+        "t": float(assessment.get("t", record.get("t", 0.0))),
+        "tor": bool((record.get("automation") or {}).get("takeover_request")),
+        "ego_x": ego_pos[0],
+        "x": xs,
+        "events": list(world.get("events") or []),
+        "lane": {r.get("id"): r.get("lane") for r in world.get("relations") or []},
+        "world_lc": changes(world),
+        "driver_lc": changes(driver),
+        "fixated": list(aw.get("fixated") or []),
+        "l1": aw.get("l1"),
+        "l2": aw.get("l2"),
+        "l3": aw.get("l3"),
+        "divs": [(d.get("kind"), d.get("element")) for d in aw.get("divergences") or []],
+    }
+
+
+# --------------------------------------------------------------------------- summary
+
+
+def _r(x: float | None, nd: int = 6) -> float | None:
+    return None if x is None else round(float(x), nd)
+
+
+def _stats(values: list[Any]) -> tuple[float | None, float | None]:
+    vals = [float(v) for v in values if v is not None]
+    if not vals:
+        return None, None
+    return _r(min(vals)), _r(sum(vals) / len(vals))
+
+
+def _empty_row() -> dict:
+    return {c: None for c in SUMMARY_COLUMNS}
+
+
+def summarise(digests: list[dict], *, relevant_range: float = RELEVANT_RANGE) -> list[dict]:
+    """The summary rows of one drive (one per take-over episode, or one for a drive without a TOR)."""
+    n = len(digests)
+    base = _empty_row()
+    base["status"] = "ok"
+    base["frames"] = n
+    if n:
+        base["duration"] = _r(digests[-1]["t"] - digests[0]["t"])
+    starts = [i for i, d in enumerate(digests) if d["tor"] and (i == 0 or not digests[i - 1]["tor"])]
+    if not starts:
+        row = dict(base)
+        _window_stats(row, digests)
+        return [row]
+    rows = []
+    for k, i in enumerate(starts):
+        end = starts[k + 1] if k + 1 < len(starts) else n
+        episode = digests[i:end]
+        t0 = digests[i]["t"]
+        row = dict(base)
+        row.update(tor_index=k, tor_frame=digests[i]["frame"], tor_t=_r(t0))
+
+        take = next((d for d in episode if "takeover_manual" in d["events"]), None)
+        if take is not None:
+            row.update(takeover_t=_r(take["t"]), takeover_time=_r(take["t"] - t0))
+
+        lc_at, lc = None, None
+        for j, d in enumerate(episode):
+            for ev in d["events"]:
+                parsed = parse_change_lane(ev) if isinstance(ev, str) else None
+                if parsed:
+                    lc_at, lc = j, parsed
+                    break
+            if lc:
+                break
+        window = episode[: lc_at + 1] if lc_at is not None else episode
+        if lc is not None:
+            d = episode[lc_at]
+            row.update(
+                lane_change_t=_r(d["t"]), lane_change_time=_r(d["t"] - t0),
+                lane_change_from=lc[0], lane_change_to=lc[1], lane_change_location=lc[2],
+            )
+            before = episode[:lc_at] or digests[max(i - 1, 0): i]
+            row["lane_change_in_projection"] = any(
+                (f, to) == lc[:2] for d in before for f, to, _ in d["world_lc"]
+            )
+            row["lane_change_location_in_projection"] = (
+                None if lc[2] is None else any(c == lc for d in before for c in d["world_lc"])
+            )
+            row["lane_change_in_driver_projection"] = any(
+                (f, to) == lc[:2] for d in before for f, to, _ in d["driver_lc"]
+            )
+
+        left = next(
+            (d for d in episode if any(d["lane"].get(v) == "left" for v in d["fixated"])), None
+        )
+        if left is not None:
+            row["left_lane_fixation_time"] = _r(left["t"] - t0)
+
+        tor = digests[i]
+        ego_x = tor["ego_x"]
+        relevant = sorted(
+            v for v, lane in tor["lane"].items()
+            if lane in ("same", "left", "right")
+            and (ego_x is None or tor["x"].get(v) is None or abs(tor["x"][v] - ego_x) <= relevant_range)
+        )
+        times: dict[str, float | None] = {v: None for v in relevant}
+        for d in episode:
+            for v in d["fixated"]:
+                if v in times and times[v] is None:
+                    times[v] = _r(d["t"] - t0)
+        seen = [x for x in times.values() if x is not None]
+        row.update(
+            relevant_vehicles=len(relevant),
+            relevant_fixated=len(seen),
+            relevant_fixation_mean=_r(sum(seen) / len(seen)) if seen else None,
+            relevant_fixation_max=_r(max(seen)) if seen else None,
+            relevant_fixation_times=json.dumps(times, sort_keys=True),
+        )
+        _window_stats(row, window)
+        rows.append(row)
+    return rows
+
+
+def _window_stats(row: dict, window: list[dict]) -> None:
+    if not window:
+        return
+    row.update(window_start_t=_r(window[0]["t"]), window_end_t=_r(window[-1]["t"]), window_frames=len(window))
+    for level in ("l1", "l2", "l3"):
+        row[f"{level}_min"], row[f"{level}_mean"] = _stats([d[level] for d in window])
+    distinct = sorted({(k, e) for d in window for k, e in d["divs"]}, key=lambda p: (str(p[0]), str(p[1])))
+    kinds = Counter(k for k, _ in distinct)
+    row["divergences"] = len(distinct)
+    row["divergence_frames"] = sum(len(d["divs"]) for d in window)
+    row["divergence_kinds"] = json.dumps(dict(sorted(kinds.items())), sort_keys=True)
+    for k in DIVERGENCE_KINDS:
+        row[f"div_{k}"] = kinds.get(k, 0)
+
+
+def error_row(name: str, path: str, error: str, frames: int = 0) -> dict:
+    row = _empty_row()
+    row.update(drive=name, path=path, status="error", error=error, frames=frames)
+    return row
+
+
+def summary_frame(rows: list[dict]):
+    """The rows as a pandas DataFrame with the fixed columns and types."""
+    import pandas as pd
+
+    df = pd.DataFrame(rows, columns=SUMMARY_COLUMNS)
+    for c in _INT_COLUMNS:
+        df[c] = df[c].astype("Int64")
+    for c in _BOOL_COLUMNS:
+        df[c] = df[c].astype("boolean")
+    for c in _STR_COLUMNS:
+        df[c] = df[c].astype("string")
+    for c in SUMMARY_COLUMNS:
+        if c not in _INT_COLUMNS + _BOOL_COLUMNS + _STR_COLUMNS:
+            df[c] = df[c].astype("float64")
+    return df
+
+
+def write_summary(rows: list[dict], out_dir: str | os.PathLike):
+    """Write DIR/summary.parquet and DIR/summary.csv; return the DataFrame."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    df = summary_frame(rows)
+    df.to_parquet(out / "summary.parquet", index=False)
+    df.to_csv(out / "summary.csv", index=False)
+    return df
+
+
+# --------------------------------------------------------------------------- one drive (a Dask task)
+
+
+def _assessor_class(engine: str | None):
+    """The Assessor class: situ.pipeline's, or "module:Class" (a stand-in, for development)."""
+    import importlib
+
+    module, _, cls = (engine or "situ.pipeline:Assessor").partition(":")
+    return getattr(importlib.import_module(module), cls or "Assessor")
+
+
+def assess_drive(
+    path: str,
+    name: str,
+    out_dir: str,
+    config: Any = None,
+    engine: str | None = None,
+    relevant_range: float = RELEVANT_RANGE,
+) -> dict:
+    """Assess one recording; write DIR/drives/<name>.jsonl; return its summary rows.
+
+    Never raises for a bad drive: the error becomes the drive's row. The per-frame file is written
+    as <name>.jsonl.partial and renamed when the drive is complete, so DIR/drives/*.jsonl holds only
+    complete drives (a failed drive leaves its .partial for inspection)."""
+    started = time.perf_counter()
+    drives = Path(out_dir) / "drives"
+    drives.mkdir(parents=True, exist_ok=True)
+    final = drives / f"{name}.jsonl"
+    partial = drives / f"{name}.jsonl.partial"
+    final.unlink(missing_ok=True)
+    digests: list[dict] = []
+    try:
+        Assessor = _assessor_class(engine)
+        kwargs = {"source": str(path)}
+        if config is not None:
+            kwargs["config"] = config
+        assessor = Assessor(**kwargs)
+        with partial.open("w", encoding="utf-8") as out:
+            for record in read_records(path):
+                a = assessor.feed(record)
+                if a is None:
+                    continue
+                d = a.to_dict()
+                out.write(a.to_json() + "\n")
+                digests.append(digest(record, d))
+        rows = summarise(digests, relevant_range=relevant_range)
+        partial.replace(final)
+    except Exception as err:  # noqa: BLE001 - a failed drive is a row, not a failed study
+        rows = [error_row(name, str(path), _error_text(err), frames=len(digests))]
+    for row in rows:
+        row["drive"], row["path"] = name, str(path)
+    return {
+        "drive": name,
+        "rows": rows,
+        "frames": len(digests),
+        "elapsed": time.perf_counter() - started,
+        "pid": os.getpid(),
+    }
+
+
+def _error_text(err: BaseException) -> str:
+    text = str(err).strip() or repr(err)
+    return f"{type(err).__name__}: {text}".splitlines()[0][:500]
+
+
+def _warm_up(path: str | None = None, engine: str | None = None, config: Any = None) -> int:
+    """Import the pipeline in a worker and assess a few frames, so timing excludes start-up."""
+    Assessor = _assessor_class(engine)
+    if path:
+        kwargs = {"source": "warm-up"} | ({"config": config} if config is not None else {})
+        assessor = Assessor(**kwargs)
+        with contextlib.suppress(Exception):
+            for k, record in enumerate(read_records(path)):
+                assessor.feed(record)
+                if k >= 3:
+                    break
+    return os.getpid()
+
+
+# --------------------------------------------------------------------------- the study (client side)
+
+
+@contextlib.contextmanager
+def dask_client(workers: int | None = None, scheduler: str | None = None):
+    """A dask.distributed Client: to ADDRESS, or on a LocalCluster of `workers` single-threaded
+    worker processes (default: one per core)."""
+    import logging
+
+    from distributed import Client, LocalCluster
+
+    if scheduler:
+        with Client(scheduler) as client:
+            yield client
+        return
+    n = workers or os.cpu_count() or 1
+    with LocalCluster(
+        n_workers=n,
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=None,
+        silence_logs=logging.WARNING,
+    ) as cluster, Client(cluster) as client:
+        yield client
+
+
+def _progress(iterable, total: int, enabled: bool):
+    from tqdm import tqdm
+
+    return tqdm(iterable, total=total, disable=not enabled, unit="drive", file=sys.stderr, desc="batch")
+
+
+def run_on_client(
+    client,
+    paths: list[Path],
+    names: list[str],
+    out_dir: Path,
+    *,
+    config: Any = None,
+    engine: str | None = None,
+    progress: bool = True,
+    relevant_range: float = RELEVANT_RANGE,
+) -> list[dict]:
+    """Submit one task per drive to `client`; return the drives' results in input order."""
+    from distributed import as_completed
+
+    token = uuid.uuid4().hex[:8]
+    futures = {
+        client.submit(
+            assess_drive, str(p), name, str(out_dir), config, engine, relevant_range,
+            key=f"assess-{name}-{token}", pure=False,
+        ): (str(p), name)
+        for p, name in zip(paths, names)
+    }
+    results: dict[str, dict] = {}
+    for fut in _progress(as_completed(futures), len(futures), progress):
+        path, name = futures[fut]
+        try:
+            results[name] = fut.result()
+        except Exception as err:  # noqa: BLE001 - e.g. a worker died (KilledWorker)
+            results[name] = {"drive": name, "rows": [error_row(name, path, _error_text(err))],
+                             "frames": 0, "elapsed": None, "pid": None}
+        fut.release()
+    return [results[name] for name in names]
+
+
+def run_batch(
+    inputs: Iterable[str | os.PathLike],
+    out_dir: str | os.PathLike,
+    *,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    config: Any = None,
+    engine: str | None = None,
+    progress: bool = True,
+    relevant_range: float = RELEVANT_RANGE,
+):
+    """Assess every recording, write DIR/drives/*.jsonl, DIR/summary.{parquet,csv} and
+    DIR/batch.json (run metadata and timings); return the summary DataFrame."""
+    paths = [p.absolute() for p in discover_inputs(inputs)]
+    if not paths:
+        raise ValueError("no recordings found in the inputs")
+    names = drive_names(paths)
+    out = Path(out_dir).absolute()
+    out.mkdir(parents=True, exist_ok=True)
+    started = time.perf_counter()
+    with dask_client(workers, scheduler) as client:
+        n_workers = len(client.scheduler_info(n_workers=-1).get("workers", {}))
+        results = run_on_client(
+            client, paths, names, out, config=config, engine=engine, progress=progress,
+            relevant_range=relevant_range,
+        )
+    wall = time.perf_counter() - started
+    df = write_summary([row for r in results for row in r["rows"]], out)
+    meta = {
+        "inputs": [str(p) for p in paths],
+        "scheduler": scheduler or "local",
+        "workers": n_workers,
+        "wall_seconds": round(wall, 3),
+        "drives": [
+            {"drive": r["drive"], "frames": r["frames"],
+             "seconds": None if r["elapsed"] is None else round(r["elapsed"], 3),
+             "status": r["rows"][0]["status"]}
+            for r in results
+        ],
+    }
+    (out / "batch.json").write_text(json.dumps(meta, indent=2) + "\n", encoding="utf-8")
+    return df
+
+
+# --------------------------------------------------------------------------- scaling benchmark
+
+
+def bench_scaling(
+    inputs: Iterable[str | os.PathLike],
+    *,
+    workers: tuple[int, ...] = (1, 2),
+    config: Any = None,
+    engine: str | None = None,
+    out=sys.stdout,
+) -> dict:
+    """Time the same batch on local clusters of 1 and 2 (or `workers`) workers, in one run.
+
+    Cluster start-up and each worker's first import of the pipeline are outside the timing (a
+    warm-up assesses a few frames on every worker); the timed part is the whole per-drive work:
+    reading, assessing, writing the per-frame file and summarising. Prints one line per worker
+    count and the speed-up; returns {"runs": [...], "speedup": float}."""
+    import tempfile
+
+    paths = [p.absolute() for p in discover_inputs(inputs)]
+    names = drive_names(paths)
+    runs = []
+    for n in workers:
+        with tempfile.TemporaryDirectory(prefix=f"situ-bench-{n}w-") as tmp, dask_client(n) as client:
+            client.run(_warm_up, str(paths[0]), engine, config)
+            t = time.perf_counter()
+            results = run_on_client(client, paths, names, Path(tmp), config=config, engine=engine, progress=False)
+            wall = time.perf_counter() - t
+        frames = sum(r["frames"] for r in results)
+        failed = sum(r["rows"][0]["status"] != "ok" for r in results)
+        runs.append({"workers": n, "seconds": wall, "drives": len(paths), "frames": frames,
+                     "failed": failed, "frames_per_second": frames / wall if wall else None})
+        print(f"workers={n}: {len(paths)} drives, {frames} frames in {wall:.2f} s "
+              f"= {frames / wall:.1f} frames/s ({len(paths) / wall:.2f} drives/s)"
+              + (f", {failed} failed" if failed else ""), file=out, flush=True)
+    base = runs[0]["seconds"]
+    speedup = base / runs[-1]["seconds"] if len(runs) > 1 else 1.0
+    if len(runs) > 1:
+        print(f"speed-up {runs[-1]['workers']} vs {runs[0]['workers']} workers: {speedup:.2f}x", file=out, flush=True)
+    return {"runs": runs, "speedup": speedup}

@@ -1,0 +1,65 @@
+"""`situ batch`: assess a study's recordings in parallel (Dask) and summarise the take-overs."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "batch",
+        help="assess many recordings in parallel and write a summary table",
+        description=(
+            "Assess every recording (JSON lines or bags; a directory stands for the recordings in it) "
+            "as one Dask task each. Writes DIR/drives/<name>.jsonl (the per-frame assessments), "
+            "DIR/summary.parquet and DIR/summary.csv (a row per drive and take-over) and DIR/batch.json. "
+            "A drive that fails is a row with its error; the exit code is 1 if any drive failed."
+        ),
+    )
+    p.add_argument("inputs", nargs="+", metavar="INPUT", help="recordings or directories of recordings")
+    p.add_argument("--out", metavar="DIR", help="output directory (required unless --bench)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, metavar="N",
+                       help="single-threaded worker processes on a local cluster (default: one per core)")
+    where.add_argument("--scheduler", metavar="ADDRESS",
+                       help="use a running Dask scheduler, e.g. tcp://10.0.0.5:8786 (DIR must be "
+                            "reachable by its workers)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar on standard error")
+    p.add_argument("--bench", action="store_true",
+                   help="time the batch on 1 and 2 local workers (or --bench-workers) and print the speed-up")
+    p.add_argument("--bench-workers", default="1,2", metavar="N,M,...",
+                   help="worker counts for --bench (default: 1,2)")
+    p.add_argument("--relevant-range", type=float, default=None, metavar="M",
+                   help="distance in metres within which a vehicle is task-relevant at the TOR (default: 100)")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from situ import batch
+
+    if args.bench:
+        counts = tuple(int(x) for x in args.bench_workers.split(",") if x.strip())
+        result = batch.bench_scaling(args.inputs, workers=counts)
+        return 0 if all(r["failed"] == 0 for r in result["runs"]) else 1
+    if not args.out:
+        print("situ batch: --out DIR is required", file=sys.stderr)
+        return 2
+    kwargs = {}
+    if args.relevant_range is not None:
+        kwargs["relevant_range"] = args.relevant_range
+    try:
+        df = batch.run_batch(
+            args.inputs, args.out, workers=args.workers, scheduler=args.scheduler,
+            progress=not args.no_progress, **kwargs,
+        )
+    except ValueError as err:
+        print(f"situ batch: {err}", file=sys.stderr)
+        return 2
+    drives = df.drop_duplicates("drive")
+    failed = drives[drives["status"] != "ok"]
+    print(f"situ batch: {len(drives) - len(failed)} drives ok, {len(failed)} failed; "
+          f"{len(df)} rows -> {args.out}/summary.parquet, summary.csv", file=sys.stderr)
+    for _, row in failed.iterrows():
+        print(f"  {row['drive']}: {row['error']}", file=sys.stderr)
+    return 1 if len(failed) else 0

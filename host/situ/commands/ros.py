@@ -1,0 +1,129 @@
+"""`situ ros`: the live ROS 1 node; `situ ros-play`: publish a recording on the node's topics."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+ROS_HINT = (
+    "needs ROS 1 (rospy, genpy, std_msgs): on Debian bookworm run `bash .ci/ros.sh` "
+    "(apt-get install python3-rospy python3-genpy python3-std-msgs ros-std-msgs python3-roslaunch ...) "
+    "and use a Python that sees Debian's packages (the project's .venv does)"
+)
+
+
+def _const(text: str) -> tuple[str, int]:
+    name, sep, value = text.partition("=")
+    try:
+        if not sep:
+            raise ValueError
+        return name.strip(), int(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected NAME=INTEGER, got {text!r}") from None
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "ros",
+        help="run the live ROS 1 node (scene messages in, assessments out)",
+        description=(
+            "Run a rospy node named situ: it subscribes to situ_msgs/Scene (and the latched "
+            "situ_msgs/Road), assesses each frame and publishes situ_msgs/Assessment, the "
+            "attention target (std_msgs/String) and the JSON line. The options set defaults; the "
+            "node's private parameters (~scene_topic, ~fixation_threshold, ~consts, ...) override "
+            "them. Trailing ROS arguments (remappings like scene:=/sim/scene, __name:=situ2, "
+            "_fixation_threshold:=70) are passed to rospy. Needs a running master (roscore)."
+        ),
+    )
+    p.add_argument("--scene-topic", default=None, metavar="TOPIC", help="default /situ/scene")
+    p.add_argument("--road-topic", default=None, metavar="TOPIC", help="default /situ/road")
+    p.add_argument("--assessment-topic", default=None, metavar="TOPIC", help="default /situ/assessment")
+    p.add_argument("--attention-topic", default=None, metavar="TOPIC", help="default /situ/attention_target")
+    p.add_argument("--json-topic", default=None, metavar="TOPIC",
+                   help="default /situ/assessment_json; '' publishes no JSON")
+    p.add_argument("--wait-for-road", action="store_true", default=None,
+                   help="assess no scene before a road has arrived")
+    p.add_argument("-c", "--const", action="append", type=_const, default=[], metavar="NAME=VALUE",
+                   help="override a KB #const, e.g. -c fixation_threshold=70 (repeatable)")
+    p.add_argument("--name", default="situ", help="node name (default: situ)")
+    p.add_argument("ros_args", nargs="*", metavar="ROS_ARG", help="ROS remappings and _param:=value")
+    p.set_defaults(func=run)
+
+    q = subparsers.add_parser(
+        "ros-play",
+        help="publish a scenario or recording on the ROS topics of `situ ros`",
+        description=(
+            "Publish the records of RECORDING (JSON lines or a bag) as situ_msgs/Road (latched) "
+            "and situ_msgs/Scene in scene time (a stand-in for a simulator). For a ROS 1 bag, "
+            "`rosbag play` works as well."
+        ),
+    )
+    q.add_argument("recording", metavar="RECORDING")
+    q.add_argument("--rate", type=float, default=1.0, help="speed factor, 0 = as fast as possible (default 1)")
+    q.add_argument("--scene-topic", default="/situ/scene", metavar="TOPIC")
+    q.add_argument("--road-topic", default="/situ/road", metavar="TOPIC")
+    q.add_argument("--wait", type=float, default=1.0, metavar="S",
+                   help="seconds to let subscribers connect before the first frame (default 1)")
+    q.add_argument("ros_args", nargs="*", metavar="ROS_ARG")
+    q.set_defaults(func=run_play)
+
+
+def _import_ros() -> bool:
+    try:
+        import genpy  # noqa: F401
+        import rospy  # noqa: F401
+        import std_msgs.msg  # noqa: F401
+    except ImportError as err:
+        print(f"situ ros: {err}; {ROS_HINT}", file=sys.stderr)
+        return False
+    return True
+
+
+def _master_hint(prog: str) -> None:
+    import rosgraph
+
+    if not rosgraph.is_master_online():
+        uri = os.environ.get("ROS_MASTER_URI", "http://localhost:11311 (ROS_MASTER_URI unset)")
+        print(f"{prog}: no ROS master at {uri} yet; start `roscore` (waiting for it)", file=sys.stderr)
+
+
+def run(args: argparse.Namespace) -> int:
+    if not _import_ros():
+        return 1
+    from situ.config import Config
+    from situ.ros_node import run_node
+
+    defaults = {}
+    for key in ("scene_topic", "road_topic", "assessment_topic", "attention_topic", "json_topic", "wait_for_road"):
+        value = getattr(args, key)
+        if value is not None:
+            defaults[key] = value
+    try:
+        config = Config(consts=dict(args.const))
+    except ValueError as err:
+        print(f"situ ros: {err}", file=sys.stderr)
+        return 2
+    if args.const:
+        defaults["consts"] = dict(args.const)  # checked against the KB with the parameters
+    _master_hint("situ ros")
+    return run_node([sys.argv[0], *args.ros_args], name=args.name, base_config=config, defaults=defaults)
+
+
+def run_play(args: argparse.Namespace) -> int:
+    if not _import_ros():
+        return 1
+    from situ.ros_node import play
+    from situ.sources import read_records
+
+    _master_hint("situ ros-play")
+    sent = play(
+        read_records(args.recording),
+        rate=args.rate,
+        scene_topic=args.scene_topic,
+        road_topic=args.road_topic,
+        argv=[sys.argv[0], *args.ros_args],
+        wait=args.wait,
+    )
+    print(f"situ ros-play: published {sent} frames", file=sys.stderr)
+    return 0

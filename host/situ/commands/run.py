@@ -1,0 +1,84 @@
+"""`situ run RECORDING`: assess a recording, one JSON line per frame."""
+
+from __future__ import annotations
+
+import sys
+
+from ..config import Config
+from ..frame import FrameError
+
+
+def register(sub) -> None:
+    p = sub.add_parser("run", help="assess a recording (JSON lines or a ROS bag), one JSON object per frame")
+    p.add_argument("recording", help="a JSON-lines scenario (CONTRACT.md), a ROS 1 .bag, a ROS 2 bag directory or .mcap")
+    p.add_argument("--out", help="write the assessments to this file instead of standard output")
+    p.add_argument("--skip-bad", action="store_true", help="skip bad frames (counted on stderr) instead of stopping")
+    p.add_argument("--budget-ms", type=float, help="per-frame time budget; a late frame carries the previous assessment, marked stale")
+    p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
+                   help="override a KB #const, e.g. -c fixation_threshold=70 (repeatable)")
+    p.add_argument("--out-bag", help="also write the assessments as a ROS bag (.bag: ROS 1; a directory or .mcap: ROS 2)")
+    p.add_argument("--mcap", help="also write a Foxglove MCAP replay (scene boxes and the assessment)")
+    p.set_defaults(func=run)
+
+
+def parse_consts(items: list[str]) -> dict[str, int]:
+    consts = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        try:
+            consts[name.strip()] = int(value)
+        except ValueError:
+            raise SystemExit(f"situ: -c {item}: expected NAME=INTEGER") from None
+        if not sep:
+            raise SystemExit(f"situ: -c {item}: expected NAME=INTEGER")
+    return consts
+
+
+def run(args) -> int:
+    from ..pipeline import assess_records
+    from ..sinks import open_sinks
+    from ..sources import read_records
+
+    try:
+        config = Config(consts=parse_consts(args.const), budget_ms=args.budget_ms)
+    except ValueError as err:
+        print(f"situ: {err}", file=sys.stderr)
+        return 2
+    skipped = []
+
+    def on_skip(err):
+        skipped.append(err)
+        print(f"situ: skipped bad frame: {err}", file=sys.stderr)
+
+    out = open(args.out, "w", encoding="utf-8") if args.out else sys.stdout
+    sinks = open_sinks(args)
+    frames = late = 0
+    status = 0
+    try:
+        for assessment in assess_records(read_records(args.recording), source=args.recording, config=config,
+                                         skip_bad=args.skip_bad, on_skip=on_skip):
+            out.write(assessment.to_json() + "\n")
+            out.flush()   # a later bad frame loses nothing already computed
+            for sink in sinks:
+                sink.write(assessment)
+            frames += 1
+            late += assessment.late
+    except FrameError as err:
+        print(f"situ: bad input: {err}", file=sys.stderr)
+        print(f"situ: stopped after {frames} assessed frames (use --skip-bad to skip bad frames)", file=sys.stderr)
+        status = 1
+    except FileNotFoundError as err:
+        print(f"situ: {err}", file=sys.stderr)
+        status = 2
+    finally:
+        for sink in sinks:
+            sink.close()
+        if out is not sys.stdout:
+            out.close()
+    summary = f"situ: {frames} frames assessed"
+    if skipped:
+        summary += f", {len(skipped)} bad frames skipped"
+    if late:
+        summary += f", {late} late (stale)"
+    print(summary, file=sys.stderr)
+    return status

@@ -1,0 +1,35 @@
+"""Settings of a run: KB constant overrides and the host's own knobs."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+_NAME = re.compile(r"^[a-z][a-z0-9_]*$")
+
+
+@dataclass(frozen=True)
+class Config:
+    # Overrides of the KB's #const values (e.g. {"fixation_threshold": 70}),
+    # passed to clingo as -c options; names are checked, values are integers.
+    consts: dict[str, int] = field(default_factory=dict)
+    # Memory (S1): constant-velocity Kalman filter noise.
+    process_noise: float = 0.5        # m/s^2, white-noise acceleration
+    measurement_noise: float = 0.3    # m, sensed position when fixated
+    # Perception from a gaze ray: the eye tracker's accuracy (spread of the angular error).
+    gaze_accuracy_deg: float = 0.6
+    # Per-frame time budget for grounding and solving (None: no deadline).
+    budget_ms: float | None = None
+
+    def __post_init__(self):
+        for name, value in self.consts.items():
+            if not _NAME.match(name):
+                raise ValueError(f"not a KB constant name: {name!r}")
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise ValueError(f"KB constant {name} must be an integer, got {value!r}")
+
+    def clingo_args(self) -> list[str]:
+        args = []
+        for name in sorted(self.consts):
+            args += ["-c", f"{name}={self.consts[name]}"]
+        return args

@@ -1,0 +1,302 @@
+"""Frame -> facts: the typed input vocabulary of kb/inputs.lp.
+
+The clorm predicates below are the typed schema of every input fact (used by
+`frame_factbase` for inspection, export and tests). The per-frame hot path
+builds the same atoms as clingo symbols directly (clorm's per-instance cost is
+several microseconds), with string symbols cached: input strings only ever
+become clingo.String symbols, never program text.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Iterable, Sequence
+
+import clingo
+from clorm import ConstantField, FactBase, IntegerField, Predicate, RawField, StringField, SymbolPredicateUnifier
+
+from .frame import Frame, Road
+from .units import cm, ms, percent
+
+# ---------------------------------------------------------------------------
+# The typed schema (clorm).
+
+
+class Now(Predicate, name="now"):
+    t = IntegerField
+
+
+class Step(Predicate, name="step"):
+    p = IntegerField
+    t = IntegerField
+
+
+class Clock(Predicate, name="clock"):
+    t = IntegerField
+    ms = IntegerField
+
+
+class Lane(Predicate, name="lane"):
+    lane = IntegerField
+
+
+class LaneEndFact(Predicate, name="lane_end"):
+    lane = IntegerField
+    station = IntegerField
+
+
+class EgoFact(Predicate, name="ego"):
+    id = StringField
+
+
+class Entity(Predicate, name="entity"):
+    id = StringField
+    type = StringField
+
+
+class Dimension(Predicate, name="dimension"):
+    id = StringField
+    length = IntegerField
+    width = IntegerField
+
+
+class Sensed(Predicate, name="sensed"):
+    id = StringField
+    lane = IntegerField
+    x = IntegerField
+    y = IntegerField
+    v = IntegerField
+    t = IntegerField
+
+
+class Predicted(Predicate, name="predicted"):
+    id = StringField
+    lane = IntegerField
+    x = IntegerField
+    y = IntegerField
+    v = IntegerField
+    t = IntegerField
+
+
+class RowNext(Predicate, name="row_next"):
+    lane = IntegerField
+    r1 = RawField
+    r2 = RawField
+    t = IntegerField
+
+
+class RowFirst(Predicate, name="row_first"):
+    lane = IntegerField
+    r = RawField
+    t = IntegerField
+
+
+class Fixation(Predicate, name="fixation"):
+    id = StringField
+    probability = IntegerField
+    duration = IntegerField
+    t = IntegerField
+
+
+class AutomationState(Predicate, name="automation_state"):
+    value = ConstantField
+    t = IntegerField
+
+
+class TakeoverRequest(Predicate, name="takeover_request"):
+    value = ConstantField
+    t = IntegerField
+
+
+class TimeUntilOddBoundary(Predicate, name="time_until_odd_boundary"):
+    ms = IntegerField
+    t = IntegerField
+
+
+class CriticalityLevel(Predicate, name="criticality_level"):
+    level = IntegerField
+    t = IntegerField
+
+
+class TakeoverReason(Predicate, name="takeover_reason"):
+    reason = StringField
+    t = IntegerField
+
+
+class Audio(Predicate, name="audio"):
+    value = ConstantField
+    t = IntegerField
+
+
+class Indicator(Predicate, name="indicator"):
+    side = ConstantField
+    value = ConstantField
+    t = IntegerField
+
+
+class SpeedLimit(Predicate, name="speed_limit"):
+    kmh = IntegerField
+    t = IntegerField
+
+
+class HoldsAt(Predicate, name="holds_at"):
+    view = ConstantField
+    fluent = RawField
+    value = RawField
+    t = IntegerField
+
+
+INPUT_PREDICATES = [Now, Step, Clock, Lane, LaneEndFact, EgoFact, Entity, Dimension, Sensed,
+                    Predicted, RowNext, RowFirst, Fixation, AutomationState, TakeoverRequest,
+                    TimeUntilOddBoundary, CriticalityLevel, TakeoverReason, Audio, Indicator,
+                    SpeedLimit, HoldsAt]
+_UNIFIER = SymbolPredicateUnifier(predicates=INPUT_PREDICATES)
+
+
+def to_factbase(symbols: Iterable[clingo.Symbol]) -> FactBase:
+    """The facts as typed clorm objects (raises if any does not match the schema)."""
+    return FactBase(_UNIFIER.unify(symbols=list(symbols), raise_on_empty=False))
+
+
+# ---------------------------------------------------------------------------
+# The hot path.
+
+Function = clingo.Function
+Number = clingo.Number
+TRUE = Function("true")
+FALSE = Function("false")
+SENSED = Function("sensed")
+PREDICTED = Function("predicted")
+LEFT = Function("left")
+RIGHT = Function("right")
+
+
+class Symbols:
+    """Caches the clingo symbols of strings and small integers across frames."""
+
+    def __init__(self):
+        self._strings: dict[str, clingo.Symbol] = {}
+        self._numbers: dict[int, clingo.Symbol] = {}
+        self._rows: dict[tuple[str, bool], clingo.Symbol] = {}
+
+    def string(self, text: str) -> clingo.Symbol:
+        symbol = self._strings.get(text)
+        if symbol is None:
+            if len(self._strings) > 100_000:  # a long drive meets many ids
+                self._strings.clear()
+                self._rows.clear()
+            symbol = self._strings[text] = clingo.String(text)
+        return symbol
+
+    def number(self, value: int) -> clingo.Symbol:
+        if -64 <= value <= 4096:
+            symbol = self._numbers.get(value)
+            if symbol is None:
+                symbol = self._numbers[value] = Number(value)
+            return symbol
+        return Number(value)
+
+    def row(self, entity: str, predicted: bool) -> clingo.Symbol:
+        key = (entity, predicted)
+        symbol = self._rows.get(key)
+        if symbol is None:
+            symbol = self._rows[key] = Function("r", [self.string(entity), PREDICTED if predicted else SENSED])
+        return symbol
+
+
+def boolean(value: bool) -> clingo.Symbol:
+    return TRUE if value else FALSE
+
+
+@dataclass(slots=True)
+class MemoryRow:
+    """An entity in the driver's memory, predicted to the current frame."""
+    id: str
+    type: str
+    lane: int          # the lane the driver believes it is on
+    x: float           # metres, centre station
+    y: float
+    vx: float          # m/s along the road
+    length: float
+    width: float
+
+
+def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
+                  memory: Sequence[MemoryRow], fixations: dict[str, tuple[float, float]],
+                  carried: Sequence[clingo.Symbol], cache: Symbols) -> list[clingo.Symbol]:
+    """All input facts of one frame. `fixations` maps vehicle id -> (probability, ms)."""
+    S = cache.string
+    N = cache.number
+    T = N(t)
+    out: list[clingo.Symbol] = [Function("now", [T]), Function("clock", [T, Number(ms(frame.t))])]
+    if previous is not None:
+        out.append(Function("step", [N(previous), T]))
+    out.extend(carried)
+
+    ego = frame.ego
+    lanes = set(road.lanes) if road is not None and road.lanes is not None else None
+    used = {ego.current_lane}
+    rows: dict[int, list[tuple[int, int, str, clingo.Symbol]]] = {}
+
+    def add_entity(eid, etype, length, width):
+        sid = S(eid)
+        out.append(Function("entity", [sid, S(etype)]))
+        out.append(Function("dimension", [sid, N(cm(length)), N(cm(width))]))
+        return sid
+
+    sid = add_entity(ego.id, ego.type, ego.dimension[0], ego.dimension[1])
+    out.append(Function("ego", [sid]))
+    x = cm(ego.position[0])
+    out.append(Function("sensed", [sid, N(ego.current_lane), Number(x), N(cm(ego.position[1])),
+                                   N(cm(ego.velocities[0])), T]))
+    rows.setdefault(ego.current_lane, []).append((x, 0, ego.id, cache.row(ego.id, False)))
+
+    for v in frame.vehicles:
+        sid = add_entity(v.id, v.type, v.dimension[0], v.dimension[1])
+        x = cm(v.position[0])
+        out.append(Function("sensed", [sid, N(v.lane), Number(x), N(cm(v.position[1])), N(cm(v.velocities[0])), T]))
+        rows.setdefault(v.lane, []).append((x, 0, v.id, cache.row(v.id, False)))
+        used.add(v.lane)
+        fix = fixations.get(v.id)
+        if fix is not None:
+            out.append(Function("fixation", [sid, N(percent(fix[0])), N(int(round(fix[1]))), T]))
+
+    present = {v.id for v in frame.vehicles}
+    for m in memory:
+        sid = S(m.id)
+        if m.id not in present:
+            out.append(Function("entity", [sid, S(m.type)]))
+            out.append(Function("dimension", [sid, N(cm(m.length)), N(cm(m.width))]))
+        x = cm(m.x)
+        out.append(Function("predicted", [sid, N(m.lane), Number(x), N(cm(m.y)), N(cm(m.vx)), T]))
+        rows.setdefault(m.lane, []).append((x, 1, m.id, cache.row(m.id, True)))
+        used.add(m.lane)
+
+    for lane in sorted(lanes if lanes is not None else used):
+        out.append(Function("lane", [N(lane)]))
+    if road is not None:
+        for end in road.lane_ends:
+            out.append(Function("lane_end", [N(end.lane), Number(cm(end.x))]))
+
+    # The candidate rows of each lane in station order (ties: sensed first, then by id).
+    for lane, lane_rows in rows.items():
+        lane_rows.sort(key=lambda r: (r[0], r[1], r[2]))
+        L = N(lane)
+        out.append(Function("row_first", [L, lane_rows[0][3], T]))
+        for (_, _, _, a), (_, _, _, b) in zip(lane_rows, lane_rows[1:]):
+            out.append(Function("row_next", [L, a, b, T]))
+
+    a = frame.automation
+    out.append(Function("automation_state", [boolean(a.ego_automation_state), T]))
+    out.append(Function("takeover_request", [boolean(a.takeover_request), T]))
+    out.append(Function("time_until_odd_boundary", [Number(ms(a.time_until_odd_boundary)), T]))
+    out.append(Function("criticality_level", [N(a.criticality_level), T]))
+    if a.takeover_reason:
+        out.append(Function("takeover_reason", [S(a.takeover_reason), T]))
+    # Without an audio channel in the input, the chime is taken to sound while a TOR is active.
+    audio = a.takeover_request if frame.audio_signal is None else frame.audio_signal
+    out.append(Function("audio", [boolean(audio), T]))
+    out.append(Function("indicator", [LEFT, boolean(ego.indicator_left), T]))
+    out.append(Function("indicator", [RIGHT, boolean(ego.indicator_right), T]))
+    out.append(Function("speed_limit", [N(int(round(ego.current_speed_limit))), T]))
+    return out

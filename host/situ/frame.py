@@ -1,0 +1,315 @@
+"""Frames of scene data (paper Table 1, CONTRACT.md input), validated.
+
+A source yields records (dicts shaped like the JSON lines of CONTRACT.md);
+`parse_road` and `parse_frame` turn them into typed, checked objects. Every
+problem raises FrameError naming the source, the frame and the field.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+DEFAULT_EGO_DIMENSION = (4.8, 1.9, 1.5)
+
+
+class FrameError(ValueError):
+    """A record that does not follow the input format."""
+
+    def __init__(self, source: str, frame: int | None, field: str, problem: str):
+        self.source = source
+        self.frame = frame
+        self.field = field
+        self.problem = problem
+        where = f"frame {frame}" if frame is not None else "road"
+        super().__init__(f"{source}: {where}: field '{field}': {problem}")
+
+
+@dataclass(frozen=True, slots=True)
+class LaneEnd:
+    lane: int
+    x: float
+
+
+@dataclass(frozen=True, slots=True)
+class Road:
+    lanes: tuple[int, ...] | None  # None: the lanes the vehicles use
+    lane_ends: tuple[LaneEnd, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class Ego:
+    id: str
+    type: str
+    position: tuple[float, float, float]
+    orientation: tuple[float, float, float]
+    velocities: tuple[float, float, float]
+    indicator_left: bool
+    indicator_right: bool
+    acceleration: float
+    current_speed_limit: float
+    current_lane: int
+    dimension: tuple[float, float, float]
+
+
+@dataclass(frozen=True, slots=True)
+class Automation:
+    takeover_request: bool
+    time_until_odd_boundary: float
+    criticality_level: int
+    takeover_reason: str
+    ego_automation_state: bool
+
+
+@dataclass(frozen=True, slots=True)
+class Vehicle:
+    id: str
+    type: str
+    position: tuple[float, float, float]
+    orientation: tuple[float, float, float]
+    velocities: tuple[float, float, float]
+    acceleration: tuple[float, float, float]
+    dimension: tuple[float, float, float]
+    lane: int
+    fixation_probability: float | None  # None: no eye-tracking data for it
+    fixation_time: float | None
+
+
+@dataclass(frozen=True, slots=True)
+class Gaze:
+    origin: tuple[float, float, float]
+    direction: tuple[float, float, float]
+
+
+@dataclass(frozen=True, slots=True)
+class Frame:
+    index: int
+    t: float
+    ego: Ego
+    automation: Automation
+    vehicles: tuple[Vehicle, ...]
+    audio_signal: bool | None = None  # None: the input has no audio channel
+    gaze: Gaze | None = None
+
+
+# ---------------------------------------------------------------------------
+# Validation helpers: each takes the value, the dotted field path, and a
+# context that raises FrameError.
+
+class _Checker:
+    def __init__(self, source: str, frame: int | None):
+        self.source = source
+        self.frame = frame
+
+    def fail(self, field: str, problem: str):
+        raise FrameError(self.source, self.frame, field, problem)
+
+    def obj(self, value: Any, field: str, required: set[str], optional: set[str] = frozenset()) -> dict:
+        if not isinstance(value, dict):
+            self.fail(field, f"expected an object, got {_kind(value)}")
+        missing = sorted(required - value.keys())
+        if missing:
+            self.fail(_join(field, missing[0]), "missing")
+        extra = sorted(value.keys() - required - optional)
+        if extra:
+            self.fail(_join(field, extra[0]), "unknown field")
+        return value
+
+    def number(self, value: Any, field: str, *, min_value: float | None = None,
+               max_value: float | None = None, positive: bool = False) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            self.fail(field, f"expected a number, got {_kind(value)}")
+        if not math.isfinite(value):
+            self.fail(field, f"expected a finite number, got {value}")
+        if positive and value <= 0:
+            self.fail(field, f"must be positive, got {value}")
+        if min_value is not None and value < min_value:
+            self.fail(field, f"must be at least {min_value}, got {value}")
+        if max_value is not None and value > max_value:
+            self.fail(field, f"must be at most {max_value}, got {value}")
+        return float(value)
+
+    def integer(self, value: Any, field: str) -> int:
+        number = self.number(value, field)
+        if number != int(number):
+            self.fail(field, f"expected an integer, got {value}")
+        return int(number)
+
+    def lane(self, value: Any, field: str, lanes: frozenset[int] | None) -> int:
+        lane = self.integer(value, field)
+        if lane == 0:
+            self.fail(field, "0 is the reference line, not a lane")
+        if lanes is not None and lane not in lanes:
+            self.fail(field, f"unknown lane {lane} (the road has {sorted(lanes)})")
+        return lane
+
+    def boolean(self, value: Any, field: str) -> bool:
+        if not isinstance(value, bool):
+            self.fail(field, f"expected true or false, got {_kind(value)}")
+        return value
+
+    def string(self, value: Any, field: str) -> str:
+        if not isinstance(value, str):
+            self.fail(field, f"expected a string, got {_kind(value)}")
+        if value == "":
+            self.fail(field, "must not be empty")
+        return value
+
+    def vector(self, value: Any, field: str, *, positive: bool = False) -> tuple[float, float, float]:
+        if not isinstance(value, (list, tuple)) or len(value) != 3:
+            self.fail(field, f"expected a list of 3 numbers, got {_kind(value)}")
+        return tuple(self.number(v, f"{field}[{i}]", positive=positive) for i, v in enumerate(value))
+
+
+def _join(field: str, key: str) -> str:
+    return f"{field}.{key}" if field else key
+
+
+def _kind(value: Any) -> str:
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "a boolean"
+    if isinstance(value, (int, float)):
+        return f"the number {value}"
+    if isinstance(value, str):
+        return "a string"
+    if isinstance(value, list):
+        return f"a list of {len(value)}"
+    if isinstance(value, dict):
+        return "an object"
+    return type(value).__name__
+
+
+# ---------------------------------------------------------------------------
+
+def is_road_record(record: Any) -> bool:
+    return isinstance(record, dict) and "road" in record
+
+
+def parse_road(record: dict, *, source: str = "<input>") -> Road:
+    check = _Checker(source, None)
+    check.obj(record, "", {"road"})
+    road = check.obj(record["road"], "road", set(), {"lanes", "lane_ends"})
+    lanes = None
+    if "lanes" in road:
+        raw = road["lanes"]
+        if not isinstance(raw, list) or not raw:
+            check.fail("road.lanes", "expected a non-empty list of lane ids")
+        lanes = tuple(check.lane(v, f"road.lanes[{i}]", None) for i, v in enumerate(raw))
+        if len(set(lanes)) != len(lanes):
+            check.fail("road.lanes", "duplicate lane id")
+    known = frozenset(lanes) if lanes is not None else None
+    ends = []
+    raw_ends = road.get("lane_ends", [])
+    if not isinstance(raw_ends, list):
+        check.fail("road.lane_ends", f"expected a list, got {_kind(raw_ends)}")
+    for i, end in enumerate(raw_ends):
+        field = f"road.lane_ends[{i}]"
+        check.obj(end, field, {"lane", "x"})
+        ends.append(LaneEnd(check.lane(end["lane"], f"{field}.lane", known),
+                            check.number(end["x"], f"{field}.x")))
+    return Road(lanes=lanes, lane_ends=tuple(ends))
+
+
+EGO_FIELDS = {"ID", "type", "position", "orientation", "velocities", "indicator_left",
+              "indicator_right", "acceleration", "current_speed_limit", "current_lane"}
+AUTOMATION_FIELDS = {"takeover_request", "time_until_odd_boundary", "criticality_level",
+                     "takeover_reason", "ego_automation_state"}
+VEHICLE_FIELDS = {"ID", "type", "position", "orientation", "velocities", "acceleration",
+                  "dimension", "lane"}
+VEHICLE_OPTIONAL = {"fixation_probability", "fixation_time"}
+FRAME_FIELDS = {"t", "ego", "automation", "vehicles"}
+FRAME_OPTIONAL = {"audio_signal", "gaze"}
+
+
+def parse_frame(record: dict, *, source: str = "<input>", index: int = 0,
+                road: Road | None = None, previous_t: float | None = None) -> Frame:
+    """Validate one frame record and return it typed. Raises FrameError."""
+    check = _Checker(source, index)
+    check.obj(record, "", FRAME_FIELDS, FRAME_OPTIONAL)
+    lanes = frozenset(road.lanes) if road is not None and road.lanes is not None else None
+
+    t = check.number(record["t"], "t")
+    if previous_t is not None and t <= previous_t:
+        check.fail("t", f"timestamps must increase: {t} after {previous_t}")
+
+    e = check.obj(record["ego"], "ego", EGO_FIELDS, {"dimension"})
+    ego = Ego(
+        id=check.string(e["ID"], "ego.ID"),
+        type=check.string(e["type"], "ego.type"),
+        position=check.vector(e["position"], "ego.position"),
+        orientation=check.vector(e["orientation"], "ego.orientation"),
+        velocities=check.vector(e["velocities"], "ego.velocities"),
+        indicator_left=check.boolean(e["indicator_left"], "ego.indicator_left"),
+        indicator_right=check.boolean(e["indicator_right"], "ego.indicator_right"),
+        acceleration=check.number(e["acceleration"], "ego.acceleration"),
+        current_speed_limit=check.number(e["current_speed_limit"], "ego.current_speed_limit", min_value=0),
+        current_lane=check.lane(e["current_lane"], "ego.current_lane", lanes),
+        dimension=(check.vector(e["dimension"], "ego.dimension", positive=True)
+                   if "dimension" in e else DEFAULT_EGO_DIMENSION),
+    )
+
+    a = check.obj(record["automation"], "automation", AUTOMATION_FIELDS)
+    automation = Automation(
+        takeover_request=check.boolean(a["takeover_request"], "automation.takeover_request"),
+        time_until_odd_boundary=check.number(a["time_until_odd_boundary"], "automation.time_until_odd_boundary"),
+        criticality_level=check.integer(a["criticality_level"], "automation.criticality_level"),
+        takeover_reason=_reason(check, a["takeover_reason"]),
+        ego_automation_state=check.boolean(a["ego_automation_state"], "automation.ego_automation_state"),
+    )
+
+    raw_vehicles = record["vehicles"]
+    if not isinstance(raw_vehicles, list):
+        check.fail("vehicles", f"expected a list, got {_kind(raw_vehicles)}")
+    vehicles = []
+    seen: set[str] = set()
+    for i, v in enumerate(raw_vehicles):
+        field = f"vehicles[{i}]"
+        check.obj(v, field, VEHICLE_FIELDS, VEHICLE_OPTIONAL)
+        vid = check.string(v["ID"], f"{field}.ID")
+        if vid == ego.id:
+            check.fail(f"{field}.ID", f"the ego vehicle {vid!r} is listed as traffic")
+        if vid in seen:
+            check.fail(f"{field}.ID", f"duplicate vehicle id {vid!r}")
+        seen.add(vid)
+        probability = v.get("fixation_probability")
+        duration = v.get("fixation_time")
+        if probability is not None:
+            probability = check.number(probability, f"{field}.fixation_probability", min_value=0.0, max_value=1.0)
+        if duration is not None:
+            duration = check.number(duration, f"{field}.fixation_time", min_value=0.0)
+        vehicles.append(Vehicle(
+            id=vid,
+            type=check.string(v["type"], f"{field}.type"),
+            position=check.vector(v["position"], f"{field}.position"),
+            orientation=check.vector(v["orientation"], f"{field}.orientation"),
+            velocities=check.vector(v["velocities"], f"{field}.velocities"),
+            acceleration=check.vector(v["acceleration"], f"{field}.acceleration"),
+            dimension=check.vector(v["dimension"], f"{field}.dimension", positive=True),
+            lane=check.lane(v["lane"], f"{field}.lane", lanes),
+            fixation_probability=probability,
+            fixation_time=duration,
+        ))
+
+    audio = record.get("audio_signal")
+    if audio is not None:
+        audio = check.boolean(audio, "audio_signal")
+    gaze = None
+    if record.get("gaze") is not None:
+        g = check.obj(record["gaze"], "gaze", {"origin", "direction"})
+        direction = check.vector(g["direction"], "gaze.direction")
+        if not any(direction):
+            check.fail("gaze.direction", "must not be the zero vector")
+        gaze = Gaze(origin=check.vector(g["origin"], "gaze.origin"), direction=direction)
+
+    return Frame(index=index, t=t, ego=ego, automation=automation, vehicles=tuple(vehicles),
+                 audio_signal=audio, gaze=gaze)
+
+
+def _reason(check: _Checker, value: Any) -> str:
+    # A take-over reason may be empty or null when there is no request.
+    if value is None or value == "":
+        return ""
+    return check.string(value, "automation.takeover_reason")

@@ -1,0 +1,157 @@
+"""The per-frame pipeline (Algorithm 1): frame -> perception -> memory -> facts -> reasoner -> assessment.
+
+`Assessor` keeps the state between frames: the fluent values of both views
+(carried into the next frame's facts, so each solve covers one step), the
+driver's memory (Kalman filters) and the perception's dwell times.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import replace
+from typing import Iterable, Iterator
+
+import clingo
+
+from .assessment import Assessment, drain
+from .config import Config
+from .facts import Symbols, frame_symbols
+from .frame import Frame, FrameError, Road, is_road_record, parse_frame, parse_road
+from .kb import kb_constants
+from .memory import Memory
+from .perception import Perception
+from .reasoner import Late, Reasoner
+
+
+class Assessor:
+    """Assess frames one at a time; see README.md (host API)."""
+
+    def __init__(self, config: Config | None = None, source: str = "<input>", road: Road | None = None,
+                 statistics: bool = False):
+        self.config = config or Config()
+        self.source = source
+        self.road = road
+        consts = {**kb_constants(), **self.config.consts}
+        self.reasoner = Reasoner(self.config.clingo_args(), statistics=statistics)
+        self.perception = Perception(self.config.gaze_accuracy_deg, consts["fixation_threshold"] / 100)
+        self.memory = Memory(self.config.process_noise, self.config.measurement_noise)
+        self.symbols = Symbols()
+        self.carried: list[clingo.Symbol] = []
+        self.previous_frame: int | None = None
+        self.previous_t: float | None = None
+        self.last: Assessment | None = None
+        self.frames_seen = 0          # frame records fed (numbering of the input)
+        self.timings: dict[str, float] = {}
+        self.sizes: dict[str, int] = {}
+
+    # -- records -----------------------------------------------------------
+
+    def feed(self, record: dict) -> Assessment | None:
+        """Take one record (CONTRACT.md dict): a road line sets the road, a frame is assessed."""
+        if is_road_record(record):
+            if self.frames_seen:
+                raise FrameError(self.source, self.frames_seen, "road", "the road line must come before the frames")
+            self.road = parse_road(record, source=self.source)
+            return None
+        index = self.frames_seen
+        self.frames_seen += 1
+        frame = parse_frame(record, source=self.source, index=index, road=self.road, previous_t=self.previous_t)
+        return self.step(frame)
+
+    # -- frames ------------------------------------------------------------
+
+    def step(self, frame: Frame) -> Assessment:
+        """Assess one validated frame."""
+        if self.previous_t is not None and frame.t <= self.previous_t:
+            raise FrameError(self.source, frame.index, "t", f"timestamps must increase: {frame.t} after {self.previous_t}")
+        t0 = time.perf_counter()
+        fixations = self.perception.fixations(frame)
+        self.memory.predict(frame.t)
+        facts = frame_symbols(frame, self.road, frame.index, self.previous_frame, self.memory.rows(),
+                              fixations, self.carried, self.symbols)
+        t1 = time.perf_counter()
+        budget = None if self.config.budget_ms is None else self.config.budget_ms / 1000 - (t1 - t0)
+        try:
+            model = self.reasoner.solve(facts, budget)
+        except Late:
+            return self._late(frame)
+        t2 = time.perf_counter()
+        dimensions = {v.id: (v.dimension[0], v.dimension[1]) for v in frame.vehicles}
+        dimensions[frame.ego.id] = (frame.ego.dimension[0], frame.ego.dimension[1])
+        for row in self.memory.rows():
+            dimensions.setdefault(row.id, (row.length, row.width))
+        assessment = drain(model, frame.index, frame.t, dimensions)
+        self._carry(model, frame)
+        t3 = time.perf_counter()
+        self.timings = {"host_before": t1 - t0 + model.timings["facts"], "ground": model.timings["ground"],
+                        "solve": model.timings["solve"], "drain": t3 - t2}
+        self.sizes = model.sizes
+        self.previous_frame = frame.index
+        self.previous_t = frame.t
+        self.last = assessment
+        return assessment
+
+    def _carry(self, model, frame: Frame) -> None:
+        """Keep the fluents for the next frame and bring the memory in line with the KB."""
+        self.carried = model.get("holds_at")
+        known: set[str] = set()
+        lanes: dict[str, int] = {}
+        for s in self.carried:
+            w, f, v, _ = s.arguments
+            if w.name != "driver":
+                continue
+            if f.name == "known":
+                known.add(f.arguments[0].string)
+            elif f.name == "on_lane":
+                lanes[f.arguments[0].string] = f.arguments[1].number
+        vehicles = {v.id: v for v in frame.vehicles}
+        for s in model.get("occurs_at"):
+            w, e, _ = s.arguments
+            if w.name == "driver" and e.name == "sense":
+                v = vehicles[e.arguments[0].string]
+                self.memory.update(v.id, (v.position[0], v.position[1]), (v.velocities[0], v.velocities[1]),
+                                   v.type, v.dimension[0], v.dimension[1], v.lane)
+        for eid, lane in lanes.items():
+            self.memory.believe_lane(eid, lane)
+        self.memory.retain(known)
+
+    def _late(self, frame: Frame) -> Assessment:
+        """The solve missed its deadline: carry the previous assessment, marked stale."""
+        self.previous_t = frame.t
+        if self.last is None:
+            from .assessment import Awareness, View
+            stale = Assessment(frame.index, frame.t, View(), View(), Awareness(), stale=True, late=True)
+        else:
+            stale = replace(self.last, frame=frame.index, t=frame.t, stale=True, late=True)
+        return stale
+
+
+def assess_records(records: Iterable[dict], *, source: str = "<input>", config: Config | None = None,
+                   skip_bad: bool = False, on_skip=None) -> Iterator[Assessment]:
+    """Assess a stream of records. With skip_bad, bad frames are reported to on_skip(error) and skipped."""
+    assessor = Assessor(config=config, source=source)
+    records = iter(records)
+    while True:
+        try:
+            record = next(records)
+        except StopIteration:
+            return
+        except FrameError as err:   # unreadable line: nothing to feed
+            if not skip_bad:
+                raise
+            (on_skip or _warn)(err)
+            continue
+        try:
+            result = assessor.feed(record)
+        except FrameError as err:
+            if not skip_bad:
+                raise
+            (on_skip or _warn)(err)
+            continue
+        if result is not None:
+            yield result
+
+
+def _warn(err: Exception) -> None:
+    print(f"situ: skipped: {err}", file=sys.stderr)

@@ -1,0 +1,89 @@
+"""The reasoner (S3): one clingo-dl solve of kb/main.lp per frame.
+
+Each frame gets a fresh clingo.Control (about 0.1 ms): the KB text (parsed
+once per process, see kb.py) is added, the frame's facts go in through the
+backend as symbols, the program is grounded and solved once. The domain
+heuristic makes the first model hold every possible lane change (each has its
+own difference-logic variable, so they are independent), so optimisation is
+switched off here; the KB's #maximize serves the command line.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import clingo
+from clingodl import ClingoDLTheory
+
+from .kb import rewritten_program
+
+BASE_ARGS = ["--heuristic=Domain", "--opt-mode=ignore", "--warn=none", "--models=1"]
+
+
+class Late(Exception):
+    """The frame's solve did not finish within its time budget."""
+
+
+@dataclass
+class Model:
+    """The atoms of the answer set, by predicate name, and the DL assignment."""
+    atoms: dict[str, list[clingo.Symbol]]
+    assignment: dict[clingo.Symbol, int]
+    timings: dict[str, float] = field(default_factory=dict)   # seconds per stage
+    sizes: dict[str, int] = field(default_factory=dict)       # ground program size
+
+    def get(self, name: str) -> list[clingo.Symbol]:
+        return self.atoms.get(name, [])
+
+
+class Reasoner:
+    def __init__(self, clingo_args: Sequence[str] = (), program: str | None = None, statistics: bool = False):
+        self.args = BASE_ARGS + list(clingo_args)
+        self.program = program if program is not None else rewritten_program()
+        self.statistics = statistics
+
+    def solve(self, facts: Sequence[clingo.Symbol], budget_s: float | None = None) -> Model:
+        t0 = time.perf_counter()
+        theory = ClingoDLTheory()
+        ctl = clingo.Control(self.args + (["--stats"] if self.statistics else []))
+        theory.register(ctl)
+        ctl.add("base", [], self.program)
+        with ctl.backend() as backend:
+            add_atom, add_rule = backend.add_atom, backend.add_rule
+            for symbol in facts:
+                add_rule([add_atom(symbol)])
+        t1 = time.perf_counter()
+        ctl.ground([("base", [])])
+        theory.prepare(ctl)
+        t2 = time.perf_counter()
+
+        found: list[Model] = []
+
+        def on_model(m: clingo.Model) -> None:
+            theory.on_model(m)
+            atoms: dict[str, list[clingo.Symbol]] = {}
+            for s in m.symbols(shown=True):
+                atoms.setdefault(s.name, []).append(s)
+            assignment = dict(theory.assignment(m.thread_id))
+            found.append(Model(atoms, assignment))
+
+        if budget_s is None:
+            result = ctl.solve(on_model=on_model)
+        else:
+            remaining = budget_s - (time.perf_counter() - t0)
+            with ctl.solve(on_model=on_model, async_=True) as handle:
+                if not handle.wait(max(0.0, remaining)):
+                    handle.cancel()
+                    raise Late()
+                result = handle.get()
+        t3 = time.perf_counter()
+        if not result.satisfiable or not found:
+            raise RuntimeError("the knowledge base has no answer set for this frame (an inconsistent rule?)")
+        model = found[-1]
+        model.timings = {"facts": t1 - t0, "ground": t2 - t1, "solve": t3 - t2}
+        if self.statistics:
+            stats = ctl.statistics["problem"]["lp"]
+            model.sizes = {"atoms": int(stats["atoms"]), "rules": int(stats["rules"])}
+        return model

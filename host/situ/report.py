@@ -1,0 +1,505 @@
+"""A self-contained HTML report of one drive's assessments or of a whole batch.
+
+    situ report RESULTS --out report.html
+
+RESULTS is a `situ batch` output directory (summary.parquet + drives/*.jsonl) or one assessment
+JSON-lines file (the output of `situ run`). The report holds, per drive, L1/L2/L3 over time with
+the TOR, the take-over and the lane change marked, and a bird's-eye view of the road at those key
+frames (the world's positions filled, the driver's believed positions dashed, the attention target
+ringed); for a batch, the distributions across drives (take-over time, L1-L3, divergence kinds).
+The plots are PNGs (matplotlib, Agg) embedded as base64, so the file travels alone.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+import json
+import os
+from collections import Counter
+from pathlib import Path
+from typing import Any
+
+from situ import batch as _batch
+from situ import scene_view as sv
+
+KEY_EVENTS = (("tor", "TOR", "#d62728"), ("takeover", "take-over", "#ff7f0e"), ("lane_change", "lane change", "#2ca02c"))
+LEVEL_COLOURS = {"l1": "#1f77b4", "l2": "#9467bd", "l3": "#17becf"}
+DIV_COLOURS = {
+    "unperceived_vehicle": "#d62728", "forgotten_vehicle": "#e377c2", "position_error": "#ff7f0e",
+    "wrong_lane": "#bcbd22", "phantom_gap": "#8c564b", "impossible_lane_change": "#7f7f7f",
+    "missed_lane_change": "#17becf",
+}
+
+
+# --------------------------------------------------------------------------- loading
+
+
+def read_assessments(path: str | os.PathLike) -> list[dict]:
+    out = []
+    with open(path, encoding="utf-8") as f:
+        for n, line in enumerate(f, 1):
+            if line.strip():
+                try:
+                    out.append(json.loads(line))
+                except json.JSONDecodeError as err:
+                    raise ValueError(f"{path}:{n}: not an assessment (JSON): {err}") from None
+    return out
+
+
+def _assessment_digests(assessments: list[dict], records: list[dict] | None = None) -> list[dict]:
+    """batch.digest per frame; the TOR flag from the input records when given, else from the world
+    view (fluent takeover_request true, or the event takeover_request_start)."""
+    by_t = {}
+    for r in records or []:
+        if "t" in r:
+            by_t[round(float(r["t"]), 6)] = r
+    out = []
+    for a in assessments:
+        rec = by_t.get(round(float(a.get("t", 0.0)), 6))
+        d = _batch.digest(rec or {}, a)
+        if rec is None:
+            world = a.get("world") or {}
+            d["tor"] = any(
+                f.get("fluent") == "takeover_request" and f.get("value") is True for f in world.get("fluents") or []
+            ) or "takeover_request_start" in (world.get("events") or [])
+        out.append(d)
+    return out
+
+
+def load_drive(path: str | os.PathLike, records: list[dict] | None = None, name: str | None = None) -> dict:
+    """One drive: its assessments and its summary rows."""
+    assessments = read_assessments(path)
+    rows = _batch.summarise(_assessment_digests(assessments, records))
+    name = name or _batch.drive_name(Path(path))
+    for r in rows:
+        r["drive"], r["path"] = name, str(path)
+    return {"name": name, "path": str(path), "assessments": assessments, "rows": rows}
+
+
+def load_results(results: str | os.PathLike, records: list[dict] | None = None) -> dict:
+    """{"kind": "batch"|"drive", "summary": DataFrame, "drives": {name: path}}."""
+    p = Path(results)
+    if p.is_dir():
+        import pandas as pd
+
+        if (p / "summary.parquet").exists():
+            summary = pd.read_parquet(p / "summary.parquet")
+        elif (p / "summary.csv").exists():
+            summary = pd.read_csv(p / "summary.csv")
+        else:
+            raise ValueError(f"{p}: no summary.parquet or summary.csv (not a `situ batch` output directory)")
+        drives = {}
+        for name in dict.fromkeys(summary["drive"].astype(str)):
+            f = p / "drives" / f"{name}.jsonl"
+            if f.exists():
+                drives[name] = f
+        return {"kind": "batch", "dir": p, "summary": summary, "drives": drives}
+    if not p.exists():
+        raise ValueError(f"{p}: no such file or directory")
+    drive = load_drive(p, records)
+    return {"kind": "drive", "dir": p.parent, "summary": _batch.summary_frame(drive["rows"]),
+            "drives": {drive["name"]: p}, "loaded": {drive["name"]: drive}}
+
+
+# --------------------------------------------------------------------------- plots
+
+
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+
+    plt.rcParams.update({"font.size": 9, "axes.titlesize": 10, "figure.dpi": 100,
+                         "svg.hashsalt": "situ", "axes.spines.top": False, "axes.spines.right": False})
+    return plt
+
+
+def _png(fig) -> str:
+    plt = _plt()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight", metadata={"Software": None})
+    plt.close(fig)
+    return base64.b64encode(buf.getvalue()).decode("ascii")
+
+
+def _key_times(row: dict) -> dict[str, float | None]:
+    def f(v):
+        try:
+            return None if v is None or v != v else float(v)  # NaN -> None
+        except (TypeError, ValueError):
+            return None
+    return {"tor": f(row.get("tor_t")), "takeover": f(row.get("takeover_t")),
+            "lane_change": f(row.get("lane_change_t"))}
+
+
+def plot_levels(assessments: list[dict], rows: list[dict], title: str) -> str:
+    """L1/L2/L3 over time with the key events, and the divergences per frame by kind."""
+    plt = _plt()
+    ts = [float(a.get("t", 0.0)) for a in assessments]
+    fig, (ax, axd) = plt.subplots(2, 1, figsize=(11, 4.8), sharex=True,
+                                  gridspec_kw={"height_ratios": [3, 1.3], "hspace": 0.08})
+    for level, colour in LEVEL_COLOURS.items():
+        ys = [(a.get("awareness") or {}).get(level) for a in assessments]
+        ys = [float("nan") if y is None else float(y) for y in ys]
+        ax.plot(ts, ys, color=colour, lw=1.8, label=level.upper())
+    ax.set_ylim(-0.03, 1.05)
+    ax.set_ylabel("awareness score")
+    ax.set_title(title)
+    kinds = sorted({d.get("kind") for a in assessments for d in (a.get("awareness") or {}).get("divergences") or []},
+                   key=str)
+    if kinds:
+        stacks = [[sum(1 for d in (a.get("awareness") or {}).get("divergences") or [] if d.get("kind") == k)
+                   for a in assessments] for k in kinds]
+        axd.stackplot(ts, stacks, labels=kinds, colors=[DIV_COLOURS.get(k, "#999999") for k in kinds],
+                      alpha=0.85, step=None)
+        axd.legend(loc="upper left", fontsize=7, ncol=min(len(kinds), 4), frameon=False)
+    else:
+        axd.text(0.5, 0.5, "no divergences", transform=axd.transAxes, ha="center", va="center", color="#777")
+    axd.set_ylabel("divergences")
+    axd.set_xlabel("t [s]")
+    for row in rows:
+        kt = _key_times(row)
+        for key, label, colour in KEY_EVENTS:
+            if kt[key] is not None:
+                for a_ in (ax, axd):
+                    a_.axvline(kt[key], color=colour, ls="--", lw=1.2)
+                ax.text(kt[key], 1.045, f" {label}", color=colour, fontsize=8, va="top", rotation=0)
+        if kt["tor"] is not None:
+            end = kt["lane_change"] if kt["lane_change"] is not None else (ts[-1] if ts else kt["tor"])
+            ax.axvspan(kt["tor"], end, color="#f2f2f2", zorder=0)
+    ax.legend(loc="lower right", ncol=3, frameon=False)
+    if ts:
+        ax.set_xlim(ts[0], ts[-1] if ts[-1] > ts[0] else ts[0] + 1)
+    return _png(fig)
+
+
+def _frame_at(assessments: list[dict], t: float) -> dict:
+    return min(assessments, key=lambda a: abs(float(a.get("t", 0.0)) - t))
+
+
+def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_by_t: dict | None = None) -> None:
+    from matplotlib.patches import Rectangle
+
+    world, driver = a.get("world") or {}, a.get("driver") or {}
+    wpos, dpos = sv.positions(world), sv.positions(driver)
+    rec = (records_by_t or {}).get(round(float(a.get("t", 0.0)), 6))
+    ego = sv.ego_position(a, rec)
+    status = sv.vehicle_status(a)
+    target = (a.get("awareness") or {}).get("attention_target")
+    kind, parts = sv.parse_element(target)
+    xs = [p["x"] for p in list(wpos.values()) + list(dpos.values()) if p.get("x") is not None]
+    cx = ego["x"] if ego else (sum(xs) / len(xs) if xs else 0.0)
+    x0, x1 = cx - 70.0, cx + 130.0
+    # the road: one strip per lane
+    w = sv.LANE_WIDTH
+    for lane, y in centres.items():
+        ax.add_patch(Rectangle((x0, y - w / 2), x1 - x0, w, facecolor="#e6e6e6", edgecolor="none", zorder=0))
+        ax.text(x0 + 1, y, f"lane {lane}", fontsize=7, color="#666", va="center", zorder=1, clip_on=True)
+    ys_edges = sorted({round(y + s * w / 2, 3) for y in centres.values() for s in (-1, 1)})
+    for i, y in enumerate(ys_edges):
+        ax.axhline(y, color="white" if 0 < i < len(ys_edges) - 1 else "#888", lw=1.2,
+                   ls=(0, (6, 6)) if 0 < i < len(ys_edges) - 1 else "-", zorder=1)
+
+    def box(p, **kw):
+        L, W = p.get("length") or 4.6, p.get("width") or 1.8
+        return Rectangle((p["x"] - L / 2, p["y"] - W / 2), L, W, **kw)
+
+    # gaps in the world view, lightly
+    for g in sv.gap_boxes(world):
+        ax.add_patch(Rectangle((g["x0"], g["y"] - w * 0.35), g["x1"] - g["x0"], w * 0.7,
+                               facecolor="#7fd3e8", alpha=0.25, edgecolor="none", zorder=1))
+    for vid, p in wpos.items():
+        if vid == "ego" or p.get("x") is None:
+            continue
+        colour = sv.STATUS_COLOURS[status.get(vid, "missed")]
+        ax.add_patch(box(p, facecolor=colour, edgecolor="black", lw=0.6, zorder=3))
+        ax.text(p["x"], p["y"] + (p.get("width") or 1.8) / 2 + 0.25, vid, fontsize=7, ha="center", va="bottom",
+                zorder=6, clip_on=True)
+    for vid, p in dpos.items():
+        if vid == "ego" or p.get("x") is None:
+            continue
+        ax.add_patch(box(p, facecolor="none", edgecolor="#1a1a1a", lw=1.3, ls=(0, (3, 2)), zorder=4))
+        wp = wpos.get(vid)
+        if wp and (abs(wp["x"] - p["x"]) > 0.5 or abs(wp["y"] - p["y"]) > 0.3):
+            ax.plot([wp["x"], p["x"]], [wp["y"], p["y"]], color="#1a1a1a", lw=0.8, zorder=4)
+    if ego:
+        ax.add_patch(box(ego, facecolor=sv.EGO_COLOUR, edgecolor="black", lw=0.8, zorder=5))
+        ax.text(ego["x"], ego["y"] - (ego.get("width") or 1.9) / 2 - 0.25, "ego", fontsize=7, ha="center",
+                va="top", color=sv.EGO_COLOUR, weight="bold", zorder=6, clip_on=True)
+    # the attention target
+    if kind == "vehicle":
+        p = wpos.get(parts[0]) or dpos.get(parts[0])
+        if p:
+            L, W = (p.get("length") or 4.6) + 3.0, (p.get("width") or 1.8) + 1.4
+            ax.add_patch(Rectangle((p["x"] - L / 2, p["y"] - W / 2), L, W, facecolor="none",
+                                   edgecolor=sv.ATTENTION_COLOUR, lw=3.0, zorder=7))
+    elif kind == "gap":
+        rear, front = (wpos.get(parts[0]) or dpos.get(parts[0])), (wpos.get(parts[-1]) or dpos.get(parts[-1]))
+        if rear and front:
+            gx0, gx1 = sorted((rear["x"], front["x"]))
+            ax.add_patch(Rectangle((gx0, (rear["y"] + front["y"]) / 2 - w * 0.45), gx1 - gx0, w * 0.9,
+                                   facecolor="none", edgecolor=sv.ATTENTION_COLOUR, lw=3.0, zorder=7))
+    ax.set_xlim(x0, x1)
+    if centres:
+        ax.set_ylim(min(centres.values()) - w * 0.75, max(centres.values()) + w * 0.75)
+    ax.set_yticks([])
+    aw = a.get("awareness") or {}
+
+    def fmt(v):
+        return "-" if v is None else f"{v:.2f}"
+
+    ax.set_title(f"{label}: t = {float(a.get('t', 0.0)):.2f} s (frame {a.get('frame')})   "
+                 f"L1 {fmt(aw.get('l1'))}  L2 {fmt(aw.get('l2'))}  L3 {fmt(aw.get('l3'))}   "
+                 f"attention: {target or 'none'}", loc="left")
+    if not wpos and not dpos:
+        ax.text(0.5, 0.5, "no positions in this assessment", transform=ax.transAxes, ha="center", va="center")
+    ax.set_xlabel("x (station along the road) [m]")
+
+
+def _legend_handles():
+    from matplotlib.patches import Patch
+
+    return [Patch(facecolor=sv.STATUS_COLOURS[k], edgecolor="black", label=v) for k, v in sv.STATUS_LABELS.items()] + [
+        Patch(facecolor="none", edgecolor="#1a1a1a", ls="--", label="driver's belief"),
+        Patch(facecolor=sv.EGO_COLOUR, edgecolor="black", label="ego"),
+        Patch(facecolor="none", edgecolor=sv.ATTENTION_COLOUR, lw=2.5, label="attention target"),
+        Patch(facecolor="#7fd3e8", alpha=0.4, label="gap (world)"),
+    ]
+
+
+def plot_birdseye(assessments: list[dict], row: dict, title: str, records: list[dict] | None = None) -> str | None:
+    """The road from above at the TOR, the take-over and the lane change."""
+    kt = _key_times(row)
+    frames = [(label, _frame_at(assessments, kt[key])) for key, label, _ in KEY_EVENTS if kt[key] is not None]
+    if not frames and assessments:
+        frames = [("first frame", assessments[0]), ("last frame", assessments[-1])]
+    if not frames:
+        return None
+    plt = _plt()
+    centres = sv.lane_centres([a for _, a in frames]) or sv.lane_centres(assessments)
+    records_by_t = {round(float(r["t"]), 6): r for r in records or [] if "t" in r}
+    fig, axes = plt.subplots(len(frames), 1, figsize=(11, 2.3 * len(frames) + 0.6), squeeze=False)
+    for ax, (label, a) in zip(axes[:, 0], frames):
+        _draw_birdseye(ax, a, centres, label, records_by_t)
+    fig.legend(handles=_legend_handles(), loc="lower center", ncol=7, fontsize=8,
+               frameon=False, bbox_to_anchor=(0.5, -0.02))
+    fig.suptitle(title, x=0.01, ha="left", fontsize=10)
+    fig.tight_layout(rect=(0, 0.05, 1, 0.97))
+    return _png(fig)
+
+
+def _num(series):
+    import pandas as pd
+
+    return pd.to_numeric(series, errors="coerce").dropna()
+
+
+def plot_distributions(summary) -> list[tuple[str, str]]:
+    """The batch plots: (caption, base64 PNG)."""
+    plt = _plt()
+    from matplotlib.ticker import MaxNLocator
+
+    ok = summary[summary["status"] == "ok"]
+    out = []
+
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.4))
+    for ax, col, label, colour in (
+        (axes[0], "takeover_time", "take-over time (TOR -> take-over) [s]", "#ff7f0e"),
+        (axes[1], "lane_change_time", "TOR -> lane change [s]", "#2ca02c"),
+        (axes[2], "left_lane_fixation_time", "TOR -> first fixation on the left lane [s]", "#1f77b4"),
+    ):
+        vals = _num(ok[col])
+        if len(vals):
+            ax.hist(vals, bins=min(max(len(vals), 3), 20), color=colour, edgecolor="white")
+            ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+            ax.axvline(vals.median(), color="black", lw=1, ls="--")
+            ax.text(0.98, 0.95, f"n={len(vals)}\nmedian {vals.median():.2f} s", transform=ax.transAxes,
+                    ha="right", va="top", fontsize=8)
+        else:
+            ax.text(0.5, 0.5, "no data", transform=ax.transAxes, ha="center", va="center", color="#777")
+        ax.set_xlabel(label)
+        ax.set_ylabel("drives")
+    fig.tight_layout()
+    out.append(("Take-over timing across drives (dashed: median)", _png(fig)))
+
+    fig, ax = plt.subplots(figsize=(12, 3.6))
+    data, labels, colours = [], [], []
+    for level in ("l1", "l2", "l3"):
+        for stat in ("min", "mean"):
+            data.append(_num(ok[f"{level}_{stat}"]).tolist())
+            labels.append(f"{level.upper()} {stat}")
+            colours.append(LEVEL_COLOURS[level])
+    if any(data):
+        bp = ax.boxplot([d if d else [float("nan")] for d in data], tick_labels=labels, patch_artist=True,
+                        widths=0.55)
+        for patch, c, lab in zip(bp["boxes"], colours, labels):
+            patch.set_facecolor(c)
+            patch.set_alpha(0.45 if lab.endswith("min") else 0.85)
+        for i, d in enumerate(data, 1):
+            ax.scatter([i] * len(d), d, s=10, color="black", zorder=3, alpha=0.6)
+    ax.set_ylim(-0.03, 1.05)
+    ax.set_ylabel("score over TOR -> lane change")
+    fig.tight_layout()
+    out.append(("Awareness L1-L3 between the TOR and the lane change, across drives", _png(fig)))
+
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 3.6), gridspec_kw={"width_ratios": [2, 1]})
+    totals = Counter()
+    for js in ok["divergence_kinds"].dropna():
+        try:
+            totals.update(json.loads(js))
+        except (TypeError, json.JSONDecodeError):
+            pass
+    kinds = [k for k in _batch.DIVERGENCE_KINDS if totals.get(k)] + sorted(
+        k for k in totals if k not in _batch.DIVERGENCE_KINDS)
+    if kinds:
+        drives_with = [int((_num(ok[f"div_{k}"]) > 0).sum()) if f"div_{k}" in ok else 0 for k in kinds]
+        y = range(len(kinds))
+        ax1.barh(list(y), [totals[k] for k in kinds], height=0.6, color=[DIV_COLOURS.get(k, "#999") for k in kinds])
+        ax1.set_ylim(max(len(kinds), 4) - 0.5, -0.5)
+        ax1.set_yticks(list(y), kinds)
+        for i, (k, n_d) in enumerate(zip(kinds, drives_with)):
+            ax1.text(totals[k], i, f"  {totals[k]} ({n_d} drives)", va="center", fontsize=8)
+        ax1.set_xlabel("distinct divergences between TOR and lane change (all drives)")
+    else:
+        ax1.text(0.5, 0.5, "no divergences", transform=ax1.transAxes, ha="center", va="center", color="#777")
+    proj = ok["lane_change_in_projection"].dropna().astype(bool) if "lane_change_in_projection" in ok else []
+    n_yes = int(sum(proj))
+    n_no = len(proj) - n_yes
+    n_none = len(ok) - len(proj)
+    ax2.bar(["in\nprojection", "not in\nprojection", "no lane\nchange"], [n_yes, n_no, n_none],
+            color=["#2ca02c", "#d62728", "#bbbbbb"])
+    ax2.set_ylabel("take-overs")
+    ax2.yaxis.set_major_locator(MaxNLocator(integer=True))
+    ax2.set_title("executed lane change vs. world projection", fontsize=9)
+    fig.tight_layout()
+    out.append(("Divergence kinds and the executed lane change", _png(fig)))
+    return out
+
+
+# --------------------------------------------------------------------------- HTML
+
+_CSS = """
+body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,Helvetica,Arial,sans-serif;margin:24px auto;
+max-width:1180px;color:#222;padding:0 12px}
+h1{font-size:22px;margin-bottom:4px}h2{font-size:18px;margin-top:32px;border-bottom:1px solid #ddd;padding-bottom:4px}
+h3{font-size:15px;margin-top:22px}.meta{color:#666;font-size:13px}
+table{border-collapse:collapse;font-size:12px;margin:8px 0}th,td{border:1px solid #ddd;padding:3px 6px;text-align:right}
+th{background:#f4f4f4}td.l,th.l{text-align:left}tr.err td{background:#fdecea}
+img{max-width:100%;display:block;margin:6px 0 2px}figure{margin:10px 0}figcaption{font-size:12px;color:#555}
+.kv{display:flex;flex-wrap:wrap;gap:6px 18px;font-size:13px}.kv span b{color:#000}
+"""
+
+_TABLE_COLS = [
+    ("drive", "drive"), ("status", "status"), ("frames", "frames"), ("tor_t", "TOR t [s]"),
+    ("takeover_time", "take-over [s]"), ("lane_change_time", "lane change [s]"),
+    ("left_lane_fixation_time", "left-lane fix. [s]"), ("relevant_fixated", "relevant fixated"),
+    ("relevant_vehicles", "relevant"), ("l1_mean", "L1 mean"), ("l2_mean", "L2 mean"), ("l3_mean", "L3 mean"),
+    ("divergences", "divergences"), ("lane_change_in_projection", "LC in proj."), ("error", "error"),
+]
+
+
+def _cell(v: Any) -> str:
+    if v is None:
+        return ""
+    try:
+        import pandas as pd
+
+        if pd.isna(v):
+            return ""
+    except (TypeError, ValueError):
+        pass
+    if isinstance(v, float):
+        return f"{v:.2f}"
+    return html.escape(str(v))
+
+
+def _summary_table(summary) -> str:
+    head = "".join(f'<th class="{"l" if c in ("drive", "status", "error") else ""}">{html.escape(t)}</th>'
+                   for c, t in _TABLE_COLS)
+    body = []
+    for _, row in summary.iterrows():
+        cls = ' class="err"' if row.get("status") != "ok" else ""
+        tds = "".join(f'<td class="{"l" if c in ("drive", "status", "error") else ""}">{_cell(row.get(c))}</td>'
+                      for c, _ in _TABLE_COLS)
+        body.append(f"<tr{cls}>{tds}</tr>")
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
+
+
+def _img(b64: str, alt: str) -> str:
+    return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{b64}">'
+
+
+def _drive_section(drive: dict, records: list[dict] | None = None) -> str:
+    name, assessments, rows = drive["name"], drive["assessments"], drive["rows"]
+    parts = [f'<h3 id="drive-{html.escape(name)}">{html.escape(name)}</h3>']
+    if not assessments:
+        return parts[0] + "<p>no frames</p>"
+    for row in rows:
+        lc = (f"{row.get('lane_change_from')} → {row.get('lane_change_to')} into {row.get('lane_change_location')}"
+              if _cell(row.get("lane_change_from")) else None)
+        rel = (f"{row.get('relevant_fixated')} of {row.get('relevant_vehicles')}"
+               if _cell(row.get("relevant_vehicles")) else None)
+        kv = [("TOR", row.get("tor_t"), "s"), ("take-over time", row.get("takeover_time"), "s"),
+              ("TOR → lane change", row.get("lane_change_time"), "s"), ("lane change", lc, ""),
+              ("in projection", row.get("lane_change_in_projection"), ""),
+              ("first left-lane fixation", row.get("left_lane_fixation_time"), "s"),
+              ("relevant vehicles fixated", rel, ""), ("divergences", row.get("divergence_kinds"), "")]
+        parts.append('<div class="kv">' + "".join(
+            f"<span>{html.escape(k)}: <b>{_cell(v)}</b> {u}</span>" for k, v, u in kv if _cell(v) != "") + "</div>")
+    parts.append(f"<figure>{_img(plot_levels(assessments, rows, f'{name}: awareness over time'), f'{name} levels')}"
+                 "<figcaption>L1 perception, L2 interpretation, L3 projection per frame; below, the divergences "
+                 "per frame by kind. Shaded: the window TOR → lane change.</figcaption></figure>")
+    for row in rows:
+        png = plot_birdseye(assessments, row, f"{name}: the road from above", records)
+        if png:
+            parts.append(f"<figure>{_img(png, f'{name} bird view')}<figcaption>Filled: the sensed (world) "
+                         "positions, coloured by the driver's awareness of each vehicle; dashed: where the driver "
+                         "believes them; yellow ring: the attention target.</figcaption></figure>")
+    return "\n".join(parts)
+
+
+def build_report(results: str | os.PathLike, *, records: list[dict] | None = None, max_drives: int = 12,
+                 title: str | None = None) -> str:
+    """The report as one HTML string."""
+    res = load_results(results, records)
+    summary = res["summary"]
+    title = title or ("situ study report" if res["kind"] == "batch" else "situ drive report")
+    n_drives = summary["drive"].nunique()
+    n_failed = summary.loc[summary["status"] != "ok", "drive"].nunique()
+    out = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+           f"<title>{html.escape(title)}</title><style>{_CSS}</style></head><body>",
+           f"<h1>{html.escape(title)}</h1>",
+           f'<p class="meta">{html.escape(str(results))} · {n_drives} drive(s), {n_failed} failed, '
+           f"{len(summary)} take-over row(s)</p>"]
+    out.append("<h2>Summary</h2>")
+    out.append(_summary_table(summary))
+    if res["kind"] == "batch":
+        out.append("<h2>Across drives</h2>")
+        for caption, png in plot_distributions(summary):
+            out.append(f"<figure>{_img(png, caption)}<figcaption>{html.escape(caption)}</figcaption></figure>")
+    out.append("<h2>Drives</h2>")
+    names = list(res["drives"])
+    shown = names[:max_drives] if max_drives >= 0 else names
+    if len(shown) < len(names):
+        out.append(f'<p class="meta">showing {len(shown)} of {len(names)} drives (--max-drives)</p>')
+    for name in shown:
+        drive = (res.get("loaded") or {}).get(name)
+        if drive is None:
+            drive = load_drive(res["drives"][name], name=name)
+            rows = summary[summary["drive"] == name].to_dict("records")
+            if rows:  # the batch's rows (from the input records) know the TOR exactly
+                drive["rows"] = rows
+        out.append(_drive_section(drive, records))
+    out.append("</body></html>")
+    return "\n".join(out) + "\n"
+
+
+def write_report(results: str | os.PathLike, out: str | os.PathLike, **kwargs) -> Path:
+    text = build_report(results, **kwargs)
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(text, encoding="utf-8")
+    return out

@@ -1,0 +1,403 @@
+"""The live ROS 1 node: scene messages in, assessments out (``situ ros``).
+
+Subscribes (topic names are private parameters, defaults below):
+
+- ``~scene_topic`` (``/situ/scene``, ``situ_msgs/Scene``): one frame of scene data each.
+- ``~road_topic`` (``/situ/road``, ``situ_msgs/Road``): the road; publish it latched. A road that
+  differs from the current one starts a new drive.
+
+Publishes:
+
+- ``~assessment_topic`` (``/situ/assessment``, ``situ_msgs/Assessment``), header stamped like the
+  assessed scene;
+- ``~attention_topic`` (``/situ/attention_target``, ``std_msgs/String``): the element the HMI
+  should direct the driver's attention to, ``""`` when there is none;
+- ``~json_topic`` (``/situ/assessment_json``, ``std_msgs/String``): the assessment as the JSON line
+  ``situ run`` would write (``""`` disables this topic).
+
+Parameters: ``~wait_for_road`` (false: assess scenes before any road arrives); every KB
+``#const`` by its own name (``~fixation_threshold``, ``~retention_ms``, ...) or all of them in a
+dict ``~consts``; the host's knobs of situ.config.Config by their names (``~process_noise``, ...).
+
+The node never queues frames: the subscriber keeps at most one message (queue_size=1) and a
+single worker always assesses the newest scene, dropping those it could not get to (counted and
+logged). A message that does not convert or does not validate is logged and skipped; a scene
+whose ``t`` goes back in time (a restarted simulator or bag) starts a new drive; a repeated ``t``
+is skipped. The message classes are generated at run time from ros/situ_msgs (genpy), so no
+catkin build is needed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import threading
+import time
+from typing import Any, Callable, Mapping
+
+from situ import rosmsg
+from situ.config import Config
+
+SCENE_TOPIC = "/situ/scene"
+ROAD_TOPIC = "/situ/road"
+ASSESSMENT_TOPIC = "/situ/assessment"
+ATTENTION_TOPIC = "/situ/attention_target"
+JSON_TOPIC = "/situ/assessment_json"
+
+#: The node's own private parameters and their defaults.
+NODE_PARAMS: dict[str, Any] = {
+    "scene_topic": SCENE_TOPIC,
+    "road_topic": ROAD_TOPIC,
+    "assessment_topic": ASSESSMENT_TOPIC,
+    "attention_topic": ATTENTION_TOPIC,
+    "json_topic": JSON_TOPIC,
+    "wait_for_road": False,
+}
+
+_CONFIG_KNOBS = {f.name for f in dataclasses.fields(Config)} - {"consts"}
+
+
+# --------------------------------------------------------------------------------------------
+# pieces that need no ROS (unit-testable)
+
+
+def settings_from_params(
+    params: Mapping[str, Any], base: Config | None = None, known_consts: Mapping[str, int] | None = None
+) -> tuple[Config, dict[str, Any], list[str]]:
+    """Split private parameters into (Config, node settings, warnings).
+
+    ``params`` maps private names (without ``~``) to values. KB constants are recognised by the
+    names in ``known_consts`` (default: situ.kb.kb_constants()); a ``consts`` dict may hold more.
+    Raises ValueError for a constant the KB does not declare or a value of the wrong kind.
+    """
+    if known_consts is None:
+        from situ.kb import kb_constants
+
+        known_consts = kb_constants()
+    base = base or Config()
+    consts = dict(base.consts)
+    knobs: dict[str, Any] = {}
+    node = dict(NODE_PARAMS)
+    warnings: list[str] = []
+
+    def const(name: str, value: Any) -> None:
+        if name not in known_consts:
+            raise ValueError(f"~consts: the KB has no #const {name!r}")
+        if isinstance(value, bool) or not isinstance(value, int):
+            if isinstance(value, float) and value.is_integer():
+                value = int(value)
+            else:
+                raise ValueError(f"KB constant {name} must be an integer, got {value!r}")
+        consts[name] = value
+
+    for name, value in params.items():
+        if name in NODE_PARAMS:
+            kind = type(NODE_PARAMS[name])
+            if kind is bool and not isinstance(value, bool):
+                raise ValueError(f"~{name} must be true or false, got {value!r}")
+            if kind is str and not isinstance(value, str):
+                raise ValueError(f"~{name} must be a string, got {value!r}")
+            node[name] = value
+        elif name == "consts":
+            if not isinstance(value, Mapping):
+                raise ValueError(f"~consts must be a dict of KB constants, got {value!r}")
+            for k, v in value.items():
+                const(str(k), v)
+        elif name in known_consts:
+            const(name, value)
+        elif name in _CONFIG_KNOBS:
+            if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
+                raise ValueError(f"~{name} must be a number, got {value!r}")
+            knobs[name] = None if value is None else float(value)
+        else:
+            warnings.append(f"ignoring unknown parameter ~{name}")
+    config = dataclasses.replace(base, consts=consts, **knobs)
+    return config, node, warnings
+
+
+class LatestSlot:
+    """A mailbox holding only the newest item: put() replaces what is there (counted as dropped),
+    take() waits for an item. Never grows, so a slow consumer sees fresh data."""
+
+    def __init__(self) -> None:
+        self._cond = threading.Condition()
+        self._item: Any = None
+        self._full = False
+        self.dropped = 0
+        self.received = 0
+
+    def put(self, item: Any) -> None:
+        with self._cond:
+            if self._full:
+                self.dropped += 1
+            self._item, self._full = item, True
+            self.received += 1
+            self._cond.notify()
+
+    def take(self, timeout: float | None = None) -> tuple[bool, Any]:
+        """(True, item) or (False, None) after ``timeout`` seconds without one."""
+        with self._cond:
+            if not self._full and not self._cond.wait_for(lambda: self._full, timeout):
+                return False, None
+            item, self._item, self._full = self._item, None, False
+            return True, item
+
+    def wake(self) -> None:
+        with self._cond:
+            self._cond.notify_all()
+
+
+class DriveState:
+    """The assessing side of the node, without ROS: roads and scene records in, assessments out.
+
+    Keeps one Assessor per drive; starts a new one when the road changes or time goes back.
+    ``log(level, text)`` receives the node's messages (levels: debug, info, warn, error).
+    """
+
+    def __init__(self, config: Config, log: Callable[[str, str], None], source: str = "ros"):
+        self.config = config
+        self.log = log
+        self.source = source
+        self.road: dict | None = None
+        self.assessor = None
+        self.last_t: float | None = None
+        self.drives = 0
+        self.assessed = 0
+        self.skipped = 0
+
+    def _new_drive(self, why: str) -> None:
+        from situ.pipeline import Assessor
+
+        self.drives += 1
+        self.assessor = Assessor(config=self.config, source=f"{self.source} drive {self.drives}")
+        self.last_t = None
+        if self.drives > 1:
+            self.log("info", f"new drive ({why})")
+        if self.road is not None:
+            self.assessor.feed(self.road)
+
+    def set_road(self, record: dict) -> None:
+        if record == self.road and self.assessor is not None:
+            return  # the same road again (a latched topic re-delivers it)
+        from situ.frame import parse_road
+
+        parse_road(record, source=f"{self.source} road")  # raises FrameError: keep the old road
+        self.road = record
+        self._new_drive("a new road")
+
+    def assess(self, record: dict):
+        """The Assessment of one frame record, or None when it is skipped (logged)."""
+        from situ.frame import FrameError
+
+        t = record.get("t")
+        if self.assessor is None:
+            self._new_drive("start")
+        elif isinstance(t, (int, float)) and self.last_t is not None:
+            if t == self.last_t:
+                self.skipped += 1
+                self.log("debug", f"skipping a repeated frame at t={t}")
+                return None
+            if t < self.last_t:
+                self._new_drive(f"time went back from {self.last_t} to {t}")
+        try:
+            assessment = self.assessor.feed(record)
+        except FrameError as err:
+            self.skipped += 1
+            self.log("warn", f"skipping a malformed scene: {err}")
+            return None
+        self.last_t = float(t)
+        self.assessed += 1
+        return assessment
+
+
+# --------------------------------------------------------------------------------------------
+# the ROS node
+
+
+def _private_params(rospy) -> dict[str, Any]:
+    prefix = rospy.get_name().rstrip("/") + "/"
+    out = {}
+    for full in rospy.get_param_names():
+        if full.startswith(prefix):
+            rest = full[len(prefix):]
+            top = rest.split("/", 1)[0]
+            if top not in out:
+                out[top] = rospy.get_param(prefix + top)
+    return out
+
+
+class SituNode:
+    """``situ ros``: see the module docstring. Call :meth:`spin` after rospy.init_node."""
+
+    def __init__(self, base_config: Config | None = None, defaults: Mapping[str, Any] | None = None):
+        import rospy
+        from std_msgs.msg import String
+
+        self.rospy = rospy
+        params = dict(defaults or {})
+        params.update(_private_params(rospy))
+        self.config, self.settings, warnings = settings_from_params(params, base_config)
+        for w in warnings:
+            rospy.logwarn(w)
+        classes = rosmsg.genpy_classes()
+        self.flavour = rosmsg.GenpyFlavour(classes)
+        self.state = DriveState(self.config, self._log, source=rospy.get_name())
+        self.slot = LatestSlot()
+        self._road_lock = threading.Lock()
+        self._pending_road = None
+        self.malformed = 0
+        s = self.settings
+        self.pub_assessment = rospy.Publisher(s["assessment_topic"], classes["situ_msgs/Assessment"], queue_size=10)
+        self.pub_attention = rospy.Publisher(s["attention_topic"], String, queue_size=10)
+        self.pub_json = rospy.Publisher(s["json_topic"], String, queue_size=10) if s["json_topic"] else None
+        self.sub_road = rospy.Subscriber(s["road_topic"], classes["situ_msgs/Road"], self._on_road, queue_size=1)
+        self.sub_scene = rospy.Subscriber(
+            s["scene_topic"], classes["situ_msgs/Scene"], self._on_scene, queue_size=1, buff_size=1 << 24
+        )
+        consts = ", ".join(f"{k}={v}" for k, v in sorted(self.config.consts.items())) or "KB defaults"
+        rospy.loginfo(
+            f"situ: assessing {s['scene_topic']} (road {s['road_topic']}) -> {s['assessment_topic']}, "
+            f"{s['attention_topic']}" + (f", {s['json_topic']}" if self.pub_json else "") + f"; {consts}"
+        )
+
+    def _log(self, level: str, text: str) -> None:
+        {"debug": self.rospy.logdebug, "info": self.rospy.loginfo, "warn": self.rospy.logwarn,
+         "error": self.rospy.logerr}[level](text)  # fmt: skip
+
+    # callbacks run on rospy's threads: they only hand over
+    def _on_scene(self, msg) -> None:
+        self.slot.put(msg)
+
+    def _on_road(self, msg) -> None:
+        with self._road_lock:
+            self._pending_road = msg
+        self.slot.wake()
+
+    def _take_road(self):
+        with self._road_lock:
+            msg, self._pending_road = self._pending_road, None
+        return msg
+
+    def spin(self) -> None:
+        """Assess until ROS shuts down (the worker runs on the calling thread)."""
+        rospy = self.rospy
+        rospy.on_shutdown(self.slot.wake)
+        last_report = time.monotonic()
+        while not rospy.is_shutdown():
+            road = self._take_road()
+            if road is not None:
+                self._handle_road(road)
+            ok, msg = self.slot.take(timeout=0.25)
+            if ok and not rospy.is_shutdown():
+                if self._pending_road is not None:  # a road that came with this scene goes first
+                    self._handle_road(self._take_road())
+                self._handle_scene(msg)
+            if time.monotonic() - last_report > 30.0:
+                last_report = time.monotonic()
+                self._report(rospy.loginfo)
+        self._report(rospy.loginfo)
+
+    def _report(self, log) -> None:
+        st = self.state
+        log(
+            f"situ: {self.slot.received} scenes received, {st.assessed} assessed, "
+            f"{self.slot.dropped} dropped (newer frame waiting), {self.malformed + st.skipped} skipped"
+        )
+
+    def _handle_road(self, msg) -> None:
+        try:
+            self.state.set_road(rosmsg.road_to_record(msg))
+        except ValueError as err:  # FrameError, MessageError
+            self.malformed += 1
+            self.rospy.logwarn(f"situ: ignoring a malformed road: {err}")
+
+    def _handle_scene(self, msg) -> None:
+        rospy = self.rospy
+        if self.settings["wait_for_road"] and self.state.road is None:
+            rospy.logwarn_throttle(10.0, "situ: waiting for a road on %s" % self.settings["road_topic"])
+            return
+        try:
+            record = rosmsg.scene_to_record(msg)
+        except Exception as err:  # noqa: BLE001 - a message object we cannot read
+            self.malformed += 1
+            rospy.logwarn(f"situ: skipping a scene that does not convert: {err!r}")
+            return
+        try:
+            assessment = self.state.assess(record)
+        except Exception as err:  # noqa: BLE001 - keep the node alive, say what happened
+            self.malformed += 1
+            rospy.logerr(f"situ: assessing the scene at t={record.get('t')} failed: {err!r}")
+            return
+        if assessment is None:
+            return
+        try:
+            out = rosmsg.assessment_to_msg(assessment.to_dict(), self.flavour, stamp_ns=rosmsg.stamp_ns(msg.header))
+        except Exception as err:  # noqa: BLE001
+            rospy.logerr(f"situ: cannot publish the assessment at t={record.get('t')}: {err!r}")
+            return
+        self.pub_assessment.publish(out)
+        self.pub_attention.publish(data=out.awareness.attention_target)
+        if self.pub_json is not None:
+            self.pub_json.publish(data=assessment.to_json())
+
+
+def run_node(
+    argv: list[str] | None = None,
+    name: str = "situ",
+    base_config: Config | None = None,
+    defaults: Mapping[str, Any] | None = None,
+) -> int:
+    """Initialise rospy, build the node and spin until shutdown (Ctrl-C)."""
+    import rospy
+
+    rospy.init_node(name, argv=argv)
+    try:
+        node = SituNode(base_config, defaults)
+    except ValueError as err:
+        rospy.logfatal(f"situ: {err}")
+        return 2
+    node.spin()
+    return 0
+
+
+def play(
+    records,
+    *,
+    rate: float = 1.0,
+    scene_topic: str = SCENE_TOPIC,
+    road_topic: str = ROAD_TOPIC,
+    name: str = "situ_play",
+    argv: list[str] | None = None,
+    wait: float = 1.0,
+) -> int:
+    """Publish records (a scenario or a recording) on the scene and road topics in scene time
+    scaled by ``rate`` (0: as fast as possible). The road is latched. Returns the frames sent."""
+    import rospy
+
+    rospy.init_node(name, argv=argv, anonymous=True)
+    classes = rosmsg.genpy_classes()
+    flavour = rosmsg.GenpyFlavour(classes)
+    pub_scene = rospy.Publisher(scene_topic, classes["situ_msgs/Scene"], queue_size=100)
+    pub_road = rospy.Publisher(road_topic, classes["situ_msgs/Road"], queue_size=1, latch=True)
+    deadline = time.monotonic() + wait  # let subscribers connect
+    while time.monotonic() < deadline and not rospy.is_shutdown():
+        time.sleep(0.05)
+    sent = 0
+    t0 = wall0 = None
+    for record in records:
+        if rospy.is_shutdown():
+            break
+        now_ns = rospy.Time.now().to_nsec()
+        if "road" in record:
+            pub_road.publish(rosmsg.record_to_road(record, flavour, now_ns))
+            continue
+        t = float(record["t"])
+        if t0 is None:
+            t0, wall0 = t, time.monotonic()
+        elif rate > 0:
+            delay = wall0 + (t - t0) / rate - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+        pub_scene.publish(rosmsg.record_to_scene(record, flavour, rospy.Time.now().to_nsec()))
+        sent += 1
+    time.sleep(0.2)  # let the last messages go out
+    return sent

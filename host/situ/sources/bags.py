@@ -1,0 +1,375 @@
+"""ROS bags: read scenario records from them, write assessments into them.
+
+Formats (all through the pure-Python ``rosbags`` library; no ROS installation needed):
+
+=================  ======================================================  ===============
+kind               what                                                    ``fmt``
+=================  ======================================================  ===============
+ROS 1 bag          a file ``NAME.bag`` (rosbag format 2.0)                 ``ros1``
+ROS 2 bag          a directory with ``metadata.yaml`` and ``.db3`` files    ``sqlite3``
+ROS 2 bag          a directory with ``metadata.yaml`` and ``.mcap`` files   ``mcap``
+bare MCAP file     a file ``NAME.mcap`` (ROS 2 CDR messages)               ``mcap``
+bare sqlite3 file  a file ``NAME.db3``                                     ``sqlite3``
+=================  ======================================================  ===============
+
+The messages are situ's own (``ros/situ_msgs``): ``situ_msgs/Road`` on ``/situ/road`` (optional,
+normally once, at the start) and ``situ_msgs/Scene`` on ``/situ/scene``; assessments are
+``situ_msgs/Assessment`` on ``/situ/assessment`` with the attention target as ``std_msgs/String``
+on ``/situ/attention_target``.
+
+    for record in read_bag_records("drive.bag"): ...            # CONTRACT.md records
+    convert_records_to_bag("drive.mcap", records)              # format from the path
+    write_assessment_bag("out.bag", assessments)               # stamps default to each "t"
+    with AssessmentBagWriter("out_dir", fmt="mcap") as w:       # streaming
+        w.write(assessment)
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from contextlib import ExitStack
+from pathlib import Path
+from typing import Any, Iterable, Iterator, Mapping
+
+from situ import rosmsg
+
+SCENE_TOPIC = "/situ/scene"
+ROAD_TOPIC = "/situ/road"
+ASSESSMENT_TOPIC = "/situ/assessment"
+ATTENTION_TOPIC = "/situ/attention_target"
+
+#: Output formats: a ROS 1 bag, a ROS 2 bag with sqlite3 storage, a ROS 2 bag with MCAP storage.
+FORMATS = ("ros1", "sqlite3", "mcap")
+
+# rosbag2 metadata version written: 8 (read by ROS 2 Iron and later and by rosbags; 9 is Jazzy's).
+ROS2_BAG_VERSION = 8
+
+
+class BagError(ValueError):
+    """A bag that cannot be read as a situ recording (wrong kind, topic or message type)."""
+
+
+# --------------------------------------------------------------------------------------------
+# kinds
+
+
+def bag_kind(path: str | Path) -> str | None:
+    """``"ros1"``, ``"ros2"`` (a rosbag2 directory), ``"mcap"`` or ``"db3"`` (bare storage files),
+    or None when ``path`` is not a bag. Decided by the name and, for directories, metadata.yaml."""
+    path = Path(path)
+    if path.is_dir():
+        return "ros2" if (path / "metadata.yaml").is_file() else None
+    suffix = path.suffix.lower()
+    return {".bag": "ros1", ".mcap": "mcap", ".db3": "db3"}.get(suffix)
+
+
+def is_bag(path: str | Path) -> bool:
+    """True when :func:`read_bag_records` can read ``path`` (see :func:`bag_kind`)."""
+    return bag_kind(path) is not None
+
+
+def output_format(path: str | Path, fmt: str | None = None) -> tuple[str, bool]:
+    """The format (one of FORMATS) to write ``path`` in, and whether it is a bare storage file.
+
+    ``.bag`` → ros1; ``.mcap`` → a bare MCAP file; ``.db3`` → a bare sqlite3 file; any other name
+    → a ROS 2 bag directory, sqlite3 storage unless ``fmt`` says ``mcap``. A ``fmt`` that
+    contradicts the suffix is an error.
+    """
+    suffix = Path(path).suffix.lower()
+    by_suffix = {".bag": ("ros1", False), ".mcap": ("mcap", True), ".db3": ("sqlite3", True)}
+    if fmt is not None and fmt not in FORMATS:
+        raise ValueError(f"unknown bag format {fmt!r}; choose one of {', '.join(FORMATS)}")
+    if suffix in by_suffix:
+        kind = by_suffix[suffix]
+        if fmt is not None and fmt != kind[0]:
+            raise ValueError(f"{path}: the suffix {suffix} means {kind[0]}, not {fmt}")
+        return kind
+    if fmt == "ros1":
+        raise ValueError(f"{path}: a ROS 1 bag must be named *.bag")
+    return (fmt or "sqlite3"), False
+
+
+# --------------------------------------------------------------------------------------------
+# reading
+
+
+def _open_reader(path: Path, kind: str):
+    if kind == "ros1":
+        from rosbags.rosbag1 import Reader
+
+        return Reader(path), 1
+    from rosbags.rosbag2 import Reader
+
+    return Reader(path), 2
+
+
+def _expected_digest(msgtype: str, ros_version: int) -> str:
+    store = rosmsg.typestore(ros_version)
+    if ros_version == 1:
+        return store.generate_msgdef(msgtype)[1]
+    return store.hash_rihs01(msgtype)
+
+
+def _check_connections(path: Path, reader, topic: str, msgtype: str, ros_version: int, required: bool):
+    conns = [c for c in reader.connections if c.topic == topic]
+    if not conns:
+        if required:
+            have = ", ".join(sorted({f"{c.topic} ({c.msgtype})" for c in reader.connections})) or "none"
+            raise BagError(f"{path}: no topic {topic}; the bag has: {have}")
+        return []
+    expected = _expected_digest(msgtype, ros_version)
+    for c in conns:
+        if c.msgtype != msgtype:
+            raise BagError(f"{path}: topic {topic} carries {c.msgtype}, expected {msgtype}")
+        if c.digest and c.digest != expected:
+            raise BagError(
+                f"{path}: topic {topic}: the bag's {msgtype} definition ({c.digest}) differs from "
+                f"this situ's ({expected}); it was recorded with another version of situ_msgs"
+            )
+    return conns
+
+
+def _messages(path: str | Path, topics: Mapping[str, tuple[str, bool]]) -> Iterator[tuple[str, int, Any]]:
+    """(topic, timestamp ns, deserialised message) for the given {topic: (msgtype, required)}."""
+    path = Path(path)
+    kind = bag_kind(path)
+    if kind is None:
+        if not path.exists():
+            raise FileNotFoundError(f"{path}: no such file or directory")
+        raise BagError(f"{path}: not a bag (expected NAME.bag, NAME.mcap, NAME.db3 or a rosbag2 directory)")
+    reader, ros_version = _open_reader(path, kind)
+    store = rosmsg.typestore(ros_version)
+    deserialize = store.deserialize_ros1 if ros_version == 1 else store.deserialize_cdr
+    with reader:
+        conns = []
+        for topic, (msgtype, required) in topics.items():
+            conns += _check_connections(path, reader, topic, msgtype, ros_version, required)
+        if not conns:
+            return
+        for conn, timestamp, raw in reader.messages(connections=conns):
+            try:
+                msg = deserialize(raw, conn.msgtype)
+            except Exception as err:  # noqa: BLE001 - a truncated or corrupt message
+                raise BagError(f"{path}: {conn.topic} at {timestamp} ns: cannot deserialise: {err}") from err
+            yield conn.topic, timestamp, msg
+
+
+def read_bag_records(
+    path: str | Path, *, scene_topic: str = SCENE_TOPIC, road_topic: str = ROAD_TOPIC
+) -> Iterator[dict]:
+    """The records (CONTRACT.md dicts) of a recording: road records and frame records in bag time
+    order; a road message stamped at the same time as a scene comes first.
+
+    Works for ROS 1 bags, ROS 2 bag directories (sqlite3 or MCAP) and bare ``.mcap``/``.db3``
+    files. Raises BagError for a bag without ``scene_topic`` or with other message types there.
+    The records are converted, not validated: the pipeline's frame parser does that.
+    """
+    pending: list[dict] = []  # scene records at pending_ts
+    pending_ts = None
+    stream = _messages(path, {road_topic: (rosmsg.ROAD, False), scene_topic: (rosmsg.SCENE, True)})
+    for topic, timestamp, msg in stream:
+        if pending and timestamp != pending_ts:
+            yield from pending
+            pending = []
+        if topic == road_topic:
+            yield rosmsg.road_to_record(msg)
+        else:
+            pending.append(rosmsg.scene_to_record(msg))
+            pending_ts = timestamp
+    yield from pending
+
+
+def read_bag_assessments(path: str | Path, *, topic: str = ASSESSMENT_TOPIC) -> Iterator[dict]:
+    """The assessments (dicts with the CONTRACT.md output keys) recorded on ``topic``."""
+    for _, _, msg in _messages(path, {topic: (rosmsg.ASSESSMENT, True)}):
+        yield rosmsg.msg_to_assessment(msg)
+
+
+# --------------------------------------------------------------------------------------------
+# writing
+
+
+class _BagWriter:
+    """Writes messages of situ's types into a bag of one of FORMATS (see output_format)."""
+
+    def __init__(self, path: str | Path, fmt: str | None = None):
+        self.path = Path(path)
+        self.fmt, self.bare = output_format(self.path, fmt)
+        if self.path.exists():
+            raise FileExistsError(f"{self.path} exists already; not overwriting")
+        self.ros_version = 1 if self.fmt == "ros1" else 2
+        self.store = rosmsg.typestore(self.ros_version)
+        self.flavour = rosmsg.RosbagsFlavour(self.store)
+        self.serialize = self.store.serialize_ros1 if self.ros_version == 1 else self.store.serialize_cdr
+        self._connections: dict[str, Any] = {}
+        self._stack = ExitStack()
+        self._tmp: Path | None = None
+        if self.ros_version == 1:
+            from rosbags.rosbag1 import Writer
+
+            self.writer = Writer(self.path)
+        else:
+            from rosbags.rosbag2 import StoragePlugin, Writer
+
+            target = self.path
+            if self.bare:  # write a bag directory beside the target, then keep its one storage file
+                self._tmp = Path(tempfile.mkdtemp(prefix=".situ-bag-", dir=self.path.parent or None))
+                target = self._tmp / "bag"
+            plugin = StoragePlugin.MCAP if self.fmt == "mcap" else StoragePlugin.SQLITE3
+            self.writer = Writer(target, version=ROS2_BAG_VERSION, storage_plugin=plugin)
+        self.writer.open()
+        self._open = True
+
+    def connection(self, topic: str, msgtype: str):
+        conn = self._connections.get(topic)
+        if conn is None:
+            conn = self.writer.add_connection(topic, msgtype, typestore=self.store)
+            self._connections[topic] = conn
+        return conn
+
+    def write(self, topic: str, msgtype: str, msg, stamp_ns: int) -> None:
+        if stamp_ns < 0:
+            raise ValueError(f"bag time must not be negative ({stamp_ns} ns)")
+        self.writer.write(self.connection(topic, msgtype), int(stamp_ns), self.serialize(msg, msgtype))
+
+    def close(self) -> None:
+        if not self._open:
+            return
+        self._open = False
+        self.writer.close()
+        if self._tmp is not None:
+            files = [p for p in (self._tmp / "bag").iterdir() if p.suffix in (".mcap", ".db3")]
+            if len(files) != 1:  # pragma: no cover - rosbags writes exactly one storage file
+                raise BagError(f"expected one storage file in {self._tmp}, found {files}")
+            shutil.move(str(files[0]), self.path)
+            shutil.rmtree(self._tmp, ignore_errors=True)
+
+    def abort(self) -> None:
+        """Close after an error, leaving no half-written output behind."""
+        if self._open:
+            self._open = False
+            try:
+                self.writer.close()
+            except Exception:  # noqa: BLE001
+                pass
+        if self._tmp is not None:
+            shutil.rmtree(self._tmp, ignore_errors=True)
+        elif self.path.is_dir():
+            shutil.rmtree(self.path, ignore_errors=True)
+        elif self.path.exists():
+            self.path.unlink()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, exc_type, exc, tb):
+        if exc_type is None:
+            self.close()
+        else:
+            self.abort()
+
+
+class AssessmentBagWriter(_BagWriter):
+    """Streams assessments into a bag: ``situ_msgs/Assessment`` on ``topic`` and the attention
+    target (``""`` when there is none) as ``std_msgs/String`` on ``attention_topic`` (None: not
+    written). Use as a context manager; on an exception the partial bag is removed."""
+
+    def __init__(
+        self,
+        path: str | Path,
+        fmt: str | None = None,
+        *,
+        topic: str = ASSESSMENT_TOPIC,
+        attention_topic: str | None = ATTENTION_TOPIC,
+    ):
+        super().__init__(path, fmt)
+        self.topic = topic
+        self.attention_topic = attention_topic
+        self.count = 0
+
+    def write(self, assessment, stamp: float | None = None) -> None:  # type: ignore[override]
+        """Write one assessment (an Assessment or its to_dict()); ``stamp`` is the bag time in
+        seconds, by default the assessment's ``t``."""
+        if hasattr(assessment, "to_dict"):
+            assessment = assessment.to_dict()
+        ns = rosmsg.seconds_to_ns(assessment["t"] if stamp is None else stamp)
+        msg = rosmsg.assessment_to_msg(assessment, self.flavour, stamp_ns=ns)
+        super().write(self.topic, rosmsg.ASSESSMENT, msg, ns)
+        if self.attention_topic:
+            target = (assessment.get("awareness") or {}).get("attention_target") or ""
+            super().write(self.attention_topic, rosmsg.STRING, self.flavour.make(rosmsg.STRING, data=target), ns)
+        self.count += 1
+
+
+def write_assessment_bag(
+    path: str | Path,
+    assessments: Iterable,
+    stamps: Iterable[float] | None = None,
+    *,
+    fmt: str | None = None,
+    topic: str = ASSESSMENT_TOPIC,
+    attention_topic: str | None = ATTENTION_TOPIC,
+) -> int:
+    """Write assessments (Assessment objects or dicts) into a new bag; returns how many.
+
+    ``stamps``: the bag time of each in seconds (e.g. the input bag's message times); default each
+    assessment's ``t``. The format follows the path (see output_format), ``fmt`` picks the ROS 2
+    storage for a directory. Consumes ``assessments`` lazily, so it can follow a running pipeline.
+    """
+    stamp_iter = iter(stamps) if stamps is not None else None
+    with AssessmentBagWriter(path, fmt, topic=topic, attention_topic=attention_topic) as writer:
+        for assessment in assessments:
+            stamp = None
+            if stamp_iter is not None:
+                try:
+                    stamp = next(stamp_iter)
+                except StopIteration:
+                    raise ValueError("fewer stamps than assessments") from None
+            writer.write(assessment, stamp)
+        return writer.count
+
+
+def convert_records_to_bag(
+    path: str | Path,
+    records: Iterable[Mapping],
+    fmt: str | None = None,
+    *,
+    scene_topic: str = SCENE_TOPIC,
+    road_topic: str = ROAD_TOPIC,
+    start: float = 0.0,
+) -> int:
+    """Write records (e.g. a JSON-lines scenario) into a new bag as Road and Scene messages;
+    returns the number of frames.
+
+    Bag time and header stamps are ``start + t`` seconds; a road record is stamped like the frame
+    after it (the reader yields it first). Raises rosmsg.MessageError for a record that does not
+    fit the messages (the partial bag is removed).
+    """
+    records = list(records) if not isinstance(records, list) else records
+    frames = 0
+    with _BagWriter(path, fmt) as writer:
+        flavour = writer.flavour
+        next_t = [None] * (len(records) + 1)  # the t of the next frame at or after each index
+        upcoming = None
+        for i in range(len(records) - 1, -1, -1):
+            if "road" not in records[i]:
+                upcoming = records[i].get("t", upcoming)
+            next_t[i] = upcoming
+        for i, record in enumerate(records):
+            if "road" in record:
+                t = next_t[i] if isinstance(next_t[i], (int, float)) else 0.0
+                ns = rosmsg.seconds_to_ns(start + t)
+                writer.write(road_topic, rosmsg.ROAD, rosmsg.record_to_road(record, flavour, ns), ns)
+            else:
+                t = record.get("t")
+                if isinstance(t, bool) or not isinstance(t, (int, float)):
+                    raise rosmsg.MessageError(f"expected a number, got {t!r}", f"record {i}: t")
+                ns = rosmsg.seconds_to_ns(start + t)
+                try:
+                    msg = rosmsg.record_to_scene(record, flavour, ns)
+                except rosmsg.MessageError as err:
+                    raise rosmsg.MessageError(str(err), f"record {i}") from err
+                writer.write(scene_topic, rosmsg.SCENE, msg, ns)
+                frames += 1
+    return frames

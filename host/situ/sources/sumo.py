@@ -1,0 +1,301 @@
+"""A live SUMO simulation of the take-over case study as a source of records (CONTRACT.md).
+
+`SumoSimulation(SimulationConfig(...)).records()` runs SUMO headless through libsumo (in this
+process, with variable subscriptions) and yields first the road record, then one frame record per
+recorded step. Each frame is a dict exactly like one JSON line of CONTRACT.md:
+
+- coordinates are road-aligned: ``x`` the station along the highway from its start, ``y`` the
+  lateral offset of the vehicle centre from the median (lanes are 3.2 m wide, lane -1 is the
+  leftmost). SUMO reports the front bumper and a compass angle (0 = north, clockwise), so the
+  centre is the front bumper minus half the length along the heading;
+- SUMO lane index i of n maps to the OpenDRIVE id -(n - i); a vehicle on a junction-internal lane
+  gets the lane it is entering (`situ.sim.scenario.RoadLayout`);
+- vehicles farther than ``sensor_range`` from the ego centre are not listed.
+
+The ego car drives in automation (SUMO drives it and lane changes are switched off) until its time
+to the ODD boundary (the closure of its lane, ``distance to the lane end / speed``) falls under
+``tor_budget``: then the take-over request starts (reason ``construction_site``, a criticality
+level from the remaining time), with the chime (``audio_signal``) for ``audio_duration`` seconds.
+The driver model (`situ.sim.gaze_model.DriverModel`) decides when the driver takes over
+(``ego_automation_state`` false) and when the lane change to the left starts; the lane change is
+then a TraCI ``changeLane`` request with a lane-change mode that respects the gaps of the other
+vehicles, so SUMO's own safety checks choose the moment a gap is free. The driver model also
+gives each listed vehicle its ``fixation_probability`` and ``fixation_time`` and the frame its
+``gaze`` ray. Everything is deterministic: the traffic seed fixes SUMO, the driver seed the model.
+
+libsumo holds one simulation per process: only one `SumoSimulation` can run at a time.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterator
+
+from ..sim.gaze_model import DriverModel, EgoPose, SceneObject
+from ..sim.scenario import ROUTE_FILE, SCENARIO_DIR, RoadLayout, build_network, sumo_home
+
+TAKEOVER_REASON = "construction_site"
+# Lane-change modes (SUMO bit field): 512 = no lane changes of its own; a TraCI request is carried
+# out only when it respects the speed and brake gaps of the others (speed adapted to find a gap).
+LC_MODE_AUTOMATION = 512
+LC_MODE_MANUAL = 512
+_VCLASS_TYPE = {"passenger": "car", "delivery": "van", "truck": "truck", "trailer": "truck",
+                "bus": "bus", "coach": "bus", "motorcycle": "motorcycle"}
+
+_running = False
+
+
+def _import_libsumo():
+    # libsumo prints a pyarrow version warning on standard output, which carries the assessments.
+    import os
+
+    os.environ.setdefault("SUMO_HOME", sumo_home())
+    with contextlib.redirect_stdout(sys.stderr):
+        import libsumo
+    return libsumo
+
+
+@dataclass
+class SimulationConfig:
+    profile: str = "attentive"  # driver profile of situ.sim.gaze_model
+    seed: int = 1  # driver model seed
+    duration: float = 30.0  # simulated seconds
+    step_length: float = 0.05  # s, SUMO step
+    rate: float | None = None  # recorded frames per second; None: every step
+    sensor_range: float = 200.0  # m, centre to centre
+    tor_budget: float = 12.0  # s before the ODD boundary when the take-over request starts
+    audio_duration: float = 2.0  # s of chime after the request
+    traffic_seed: int = 42  # SUMO's random seed (speed factors, driver imperfection)
+    lane_change_duration: float = 3.0  # s, SUMO's continuous lane change
+    scenario_dir: Path = SCENARIO_DIR
+    ego_id: str = "ego"
+    decimals: int = 3  # floats in the records are rounded to this many decimals
+
+
+@dataclass
+class SimulationLog:
+    """What happened, for summaries and tests (times in simulated seconds)."""
+
+    tor: float | None = None
+    takeover: float | None = None
+    lane_change_request: float | None = None
+    lane_change: float | None = None  # the ego's lane id changed
+    lane_change_from: int | None = None
+    lane_change_to: int | None = None
+    fixations: list = field(default_factory=list)
+
+
+class SumoSimulation:
+    def __init__(self, config: SimulationConfig | None = None, **overrides):
+        self.config = config or SimulationConfig()
+        for key, value in overrides.items():
+            setattr(self.config, key, value)
+        if self.config.step_length <= 0 or self.config.duration <= 0:
+            raise ValueError("step length and duration must be positive")
+        self.log = SimulationLog()
+        self.net_file = build_network(self.config.scenario_dir)
+        self.layout = RoadLayout.from_net(self.net_file)
+        self.driver = DriverModel(self.config.profile, self.config.seed)
+        ends = [e["x"] for e in self.layout.lane_ends]
+        self.boundary_x = min(ends) if ends else math.inf
+        self.boundary_lanes = {e["lane"] for e in self.layout.lane_ends}
+
+    # -- running ---------------------------------------------------------------------------
+
+    def _sumo_args(self) -> list[str]:
+        c = self.config
+        return [
+            "sumo",
+            "--net-file", str(self.net_file),
+            "--route-files", str(Path(c.scenario_dir) / ROUTE_FILE),
+            "--step-length", repr(float(c.step_length)),
+            "--lanechange.duration", repr(float(c.lane_change_duration)),
+            "--seed", str(int(c.traffic_seed)),
+            "--end", repr(float(c.duration) + 1.0),
+            "--time-to-teleport", "-1",
+            "--collision.action", "warn",
+            "--xml-validation", "never",
+            "--no-step-log", "true",
+            "--duration-log.disable", "true",
+            "--threads", "1",
+        ]
+
+    def records(self) -> Iterator[dict]:
+        """The road record, then one frame record per recorded step."""
+        global _running
+        if _running:
+            raise RuntimeError("a SUMO simulation is already running in this process (libsumo holds one)")
+        ls = _import_libsumo()
+        c = self.config
+        every = 1 if not c.rate else max(1, int(round(1.0 / (c.rate * c.step_length))))
+        steps = int(round(c.duration / c.step_length))
+        audio_steps = int(round(c.audio_duration / c.step_length))
+        _running = True
+        ls.start(self._sumo_args())
+        try:
+            yield self.layout.road_record()
+            tc = ls.constants
+            variables = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION,
+                         tc.VAR_LANE_ID, tc.VAR_SIGNALS]
+            static: dict[str, tuple] = {}
+            automation = True
+            tor_step: int | None = None
+            start_lane: int | None = None
+            for step in range(1, steps + 1):
+                ls.simulationStep()
+                for vid in ls.simulation.getDepartedIDList():
+                    ls.vehicle.subscribe(vid, variables)
+                    static[vid] = (ls.vehicle.getVehicleClass(vid), ls.vehicle.getLength(vid),
+                                   ls.vehicle.getWidth(vid), ls.vehicle.getHeight(vid))
+                    if vid == c.ego_id:
+                        ls.vehicle.setLaneChangeMode(vid, LC_MODE_AUTOMATION)
+                t = round(step * c.step_length, 6)
+                results = ls.vehicle.getAllSubscriptionResults()
+                if c.ego_id not in results:
+                    if self.log.tor is None and step * c.step_length < 1.0:
+                        continue  # not yet inserted
+                    break  # the ego has left the road
+                states = {vid: self._state(vid, res, static[vid], tc) for vid, res in results.items()}
+                ego = states.pop(c.ego_id)
+                if start_lane is None:
+                    start_lane = ego["lane"]
+
+                # the automation and the take-over
+                dist = self.boundary_x - ego["front"]
+                budget = dist / max(ego["speed"], 0.1) if dist > 0 else 0.0
+                if automation and tor_step is None and budget <= c.tor_budget:
+                    tor_step = step
+                    self.log.tor = t
+                    self.driver.notify_tor(t)
+                tor_active = automation and tor_step is not None
+                audio = tor_step is not None and step - tor_step < audio_steps
+                if automation and self.driver.takeover_due(t):
+                    automation = False
+                    self.log.takeover = t
+                    ls.vehicle.setLaneChangeMode(c.ego_id, LC_MODE_MANUAL)
+                if (not automation and self.log.lane_change_request is None
+                        and self.driver.lane_change_due(t)):
+                    self.log.lane_change_request = t
+                    index = ls.vehicle.getLaneIndex(c.ego_id)
+                    ls.vehicle.changeLane(c.ego_id, index + 1, max(c.duration, 1.0))
+                if self.log.lane_change is None and ego["lane"] != start_lane:
+                    self.log.lane_change = t
+                    self.log.lane_change_from, self.log.lane_change_to = start_lane, ego["lane"]
+
+                visible = sorted((vid for vid, s in states.items()
+                                  if math.hypot(s["x"] - ego["x"], s["y"] - ego["y"]) <= c.sensor_range))
+                pose = EgoPose(x=ego["x"], y=ego["y"], yaw=ego["yaw"], lane=ego["lane"],
+                               length=ego["length"], width=ego["width"],
+                               left_lane_exists=(ego["lane"] + 1) in self.layout.lanes)
+                objects = [SceneObject(id=vid, x=states[vid]["x"], y=states[vid]["y"], lane=states[vid]["lane"],
+                                       length=states[vid]["length"], width=states[vid]["width"],
+                                       height=states[vid]["height"], type=states[vid]["type"])
+                           for vid in visible]
+                self.driver.step(t, pose, objects)
+                if step % every:
+                    continue
+                gaze = self.driver.sample(t, pose, objects)
+                indicator_left = ego["left"] or (self.log.lane_change_request is not None
+                                                 and not self._lateral_done(ego))
+                yield self._frame(t, ego, states, visible, gaze, indicator_left, automation, tor_active,
+                                  budget, audio)
+            self.log.fixations = list(self.driver.log)
+        finally:
+            ls.close()
+            _running = False
+
+    def _lateral_done(self, ego: dict) -> bool:
+        """The ego has reached the centre of its new lane."""
+        if self.log.lane_change is None:
+            return False
+        centre = -(self.layout.lanes.index(ego["lane"]) + 0.5) * self.layout.lane_width
+        return abs(ego["y"] - centre) < 0.2
+
+    def _state(self, vid: str, res: dict, static: tuple, tc) -> dict:
+        vclass, length, width, height = static
+        fx, fy = res[tc.VAR_POSITION]
+        yaw = math.radians(90.0 - res[tc.VAR_ANGLE])
+        lane = self.layout.lane_ids.get(res[tc.VAR_LANE_ID])
+        if lane is None:
+            raise RuntimeError(f"vehicle {vid} is on an unknown lane {res[tc.VAR_LANE_ID]!r}")
+        signals = res[tc.VAR_SIGNALS]
+        return {
+            "id": vid, "type": _VCLASS_TYPE.get(vclass, "car"),
+            "x": fx - 0.5 * length * math.cos(yaw), "y": fy - 0.5 * length * math.sin(yaw),
+            "front": fx, "yaw": yaw, "speed": res[tc.VAR_SPEED], "acc": res[tc.VAR_ACCELERATION],
+            "lane": lane, "sumo_lane": res[tc.VAR_LANE_ID],
+            "length": length, "width": width, "height": height,
+            "right": bool(signals & 1), "left": bool(signals & 2),
+        }
+
+    # -- records ---------------------------------------------------------------------------
+
+    def _frame(self, t, ego, states, visible, gaze, indicator_left, automation, tor_active, budget, audio):
+        d = self.config.decimals
+
+        def r(v: float) -> float:
+            v = round(float(v), d)
+            return 0.0 if v == 0 else v  # no "-0.0"
+
+        def vec(*vs) -> list[float]:
+            return [r(v) for v in vs]
+
+        if not tor_active:
+            criticality = 0
+        elif budget > 8.0:
+            criticality = 1
+        elif budget > 4.0:
+            criticality = 2
+        else:
+            criticality = 3
+        speed_limit = self.layout.lane_speed.get(ego["sumo_lane"], 0.0) * 3.6
+        cos, sin = math.cos(ego["yaw"]), math.sin(ego["yaw"])
+        vehicles = []
+        for vid in visible:
+            s = states[vid]
+            c, sn = math.cos(s["yaw"]), math.sin(s["yaw"])
+            p, ms = gaze.fixations.get(vid, (0.0, 0))
+            vehicles.append({
+                "ID": vid, "type": s["type"],
+                "position": vec(s["x"], s["y"], 0.0),
+                "orientation": vec(0.0, 0.0, s["yaw"]),
+                "velocities": vec(s["speed"] * c, s["speed"] * sn, 0.0),
+                "acceleration": vec(s["acc"] * c, s["acc"] * sn, 0.0),
+                "dimension": vec(s["length"], s["width"], s["height"]),
+                "lane": s["lane"],
+                "fixation_probability": r(p),
+                "fixation_time": int(ms),
+            })
+        return {
+            "t": r(t),
+            "ego": {
+                "ID": self.config.ego_id, "type": ego["type"],
+                "position": vec(ego["x"], ego["y"], 0.0),
+                "orientation": vec(0.0, 0.0, ego["yaw"]),
+                "velocities": vec(ego["speed"] * cos, ego["speed"] * sin, 0.0),
+                "indicator_left": bool(indicator_left), "indicator_right": bool(ego["right"]),
+                "acceleration": r(ego["acc"]),
+                "current_speed_limit": int(round(speed_limit)),
+                "current_lane": ego["lane"],
+                "dimension": vec(ego["length"], ego["width"], ego["height"]),
+            },
+            "automation": {
+                "takeover_request": bool(tor_active),
+                "time_until_odd_boundary": r(budget),
+                "criticality_level": criticality,
+                "takeover_reason": TAKEOVER_REASON if tor_active else "",
+                "ego_automation_state": bool(automation),
+            },
+            "vehicles": vehicles,
+            "audio_signal": bool(audio),
+            "gaze": {"origin": vec(*gaze.origin), "direction": vec(*gaze.direction)},
+        }
+
+
+def simulate_records(**kwargs) -> Iterator[dict]:
+    """Shorthand: the records of a simulation with the given SimulationConfig fields."""
+    return SumoSimulation(SimulationConfig(**kwargs)).records()

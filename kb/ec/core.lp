@@ -1,0 +1,44 @@
+% ============================================================================
+% ec/core.lp -- the discrete event calculus in step form, per view.
+%
+% Input : holds_at/4 at the previous frame P (carried by the host), step/2,
+%         now/1, occurs_at/3, initiates/4, terminates/3, releases/3,
+%         initially/3 (from the task and epistemic files).
+% Output: holds_at/4 at the current frame T, was/4, first_frame/1.
+%
+% Fluents are functional: holds_at(W,F,V,T) says fluent F has value V in view
+% W at frame T. An event at T takes effect at T (it happened between P and T):
+%   - initiates(W,E,F,V): F takes value V (and loses every other value);
+%   - terminates(W,E,F):  F stops having a value;
+%   - releases(W,F,T):    F is not carried by inertia at T (its value, if any,
+%                         comes from state rules, e.g. the sensors).
+% Otherwise F keeps its value from P (inertia). Each solve covers one step, so
+% its cost does not grow with the length of the drive.
+% ============================================================================
+
+#defined occurs_at/3.
+#defined initiates/4.
+#defined terminates/3.
+#defined releases/3.
+#defined initially/3.
+
+%*! first_frame(T)
+T is the first frame of the drive: no state is carried into it.
+*%
+first_frame(T) :- now(T), not step(_, T).
+
+%*! was(W,F,V,T)
+Fluent F had value V in view W at the frame before T.
+*%
+was(W, F, V, T) :- step(P, T), holds_at(W, F, V, P).
+
+% An event at T changes F.
+changed(W, F, T) :- occurs_at(W, E, T), initiates(W, E, F, _).
+changed(W, F, T) :- occurs_at(W, E, T), terminates(W, E, F).
+
+%*! holds_at(W,F,V,T)
+Fluent F has value V in view W at frame T.
+*%
+holds_at(W, F, V, T) :- occurs_at(W, E, T), initiates(W, E, F, V), now(T).
+holds_at(W, F, V, T) :- was(W, F, V, T), not changed(W, F, T), not releases(W, F, T).
+holds_at(W, F, V, T) :- first_frame(T), initially(W, F, V).

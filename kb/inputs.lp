@@ -1,0 +1,121 @@
+% ============================================================================
+% inputs.lp -- the input vocabulary (host -> KB), declared in one place.
+%
+% Purpose : declare every predicate the host feeds, so partial fixtures ground
+%           without warnings and domain experts see the whole input at a glance.
+% Units   : integers only: lengths in cm, speeds in cm/s, times in ms,
+%           probabilities in percent (the host converts SI floats at the boundary).
+% Time    : a time point is a frame index T; the previous assessed frame is P,
+%           linked by step(P,T). The host carries holds_at(W,F,V,P) from the
+%           previous solve (see ec/core.lp).
+% ============================================================================
+
+%*! now(T)
+The frame being assessed.
+*%
+#defined now/1.
+
+%*! step(P,T)
+P is the previous assessed frame and T the current one (absent at the first frame).
+*%
+#defined step/2.
+
+%*! clock(T,Ms)
+The timestamp of frame T in milliseconds.
+*%
+#defined clock/2.
+
+%*! lane(L)
+L is a lane of the road (OpenDRIVE id: negative right of the reference line, positive left, never 0).
+*%
+#defined lane/1.
+
+%*! lane_end(L,S)
+Lane L ends at station S (cm), e.g. at a construction site.
+*%
+#defined lane_end/2.
+
+%*! ego(E)
+E is the ego vehicle.
+*%
+#defined ego/1.
+
+%*! entity(E,Type)
+E is a vehicle of the given type in the world or in the driver's memory.
+*%
+#defined entity/2.
+
+%*! dimension(E,Length,Width)
+Size of entity E in cm.
+*%
+#defined dimension/3.
+
+%*! sensed(E,L,X,Y,V,T)
+The sensors (ground truth) see entity E at frame T on lane L, centre station X and lateral offset Y (cm), speed V along the road (cm/s). Includes the ego vehicle.
+*%
+#defined sensed/6.
+
+%*! predicted(E,L,X,Y,V,T)
+The driver's memory (constant-velocity Kalman filter) places entity E at X,Y with speed V at frame T; L is the lane the driver believes E is on (the driver view's on_lane at the previous frame).
+*%
+#defined predicted/6.
+
+%*! row_next(L,R1,R2,T)
+On lane L, candidate row R2 follows R1 in station order. A row is r(E,sensed) or r(E,predicted): one position source of one entity. The host sorts; the KB decides which rows belong to which view (domain/scene.lp).
+*%
+#defined row_next/4.
+
+%*! row_first(L,R,T)
+R is the rearmost candidate row on lane L.
+*%
+#defined row_first/3.
+
+%*! fixation(E,P,D,T)
+The driver fixates entity E with probability P (percent) for the current duration D (ms) at frame T.
+*%
+#defined fixation/4.
+
+%*! automation_state(B,T)
+The ego automation is active (B = true) or not (B = false) at frame T, as sensed.
+*%
+#defined automation_state/2.
+
+%*! takeover_request(B,T)
+A take-over request is active (true) or not (false).
+*%
+#defined takeover_request/2.
+
+%*! time_until_odd_boundary(Ms,T)
+Time until the automation leaves its operational design domain.
+*%
+#defined time_until_odd_boundary/2.
+
+%*! criticality_level(N,T)
+Criticality level of the take-over request.
+*%
+#defined criticality_level/2.
+
+%*! takeover_reason(S,T)
+Reason of the take-over request (a string from the vehicle).
+*%
+#defined takeover_reason/2.
+
+%*! audio(B,T)
+The take-over audio signal (chime) is sounding (true) or not (false).
+*%
+#defined audio/2.
+
+%*! indicator(Side,B,T)
+The ego's left or right indicator is on (true) or off (false).
+*%
+#defined indicator/3.
+
+%*! speed_limit(KmH,T)
+Current speed limit for the ego vehicle in km/h.
+*%
+#defined speed_limit/2.
+
+%*! holds_at(W,F,V,P)
+Carried state: fluent F had value V in view W at the previous frame P (ec/core.lp derives it for the current frame).
+*%
+#defined holds_at/4.

@@ -1,0 +1,113 @@
+% ============================================================================
+% tasks/lane_change.lp -- projection (L3): the lane changes the ego vehicle
+% could perform (paper §3.2, Event Anticipation), with clingo-dl.
+%
+% Input : holds_at/4 (the current task), lane_of/4, at/7, adjacent/2,
+%         free/4, free_from/4, free_to/4 (domain/free_space.lp), dimension/3, ego/1.
+% Output: candidate/3, possible/3, keep_speed/3, and the difference-logic variables
+%         target(W,C) (the ego's centre station at the horizon, cm) for every
+%         possible lane change C.
+%
+% change_lane(ego,L1,L2,Loc) is a candidate when the current task of the view
+% calls for a lane change (building situation awareness after a take-over
+% request, or changing lanes after taking over), L2 is adjacent to the ego's
+% lane L1 and Loc is a free location on L2. It is possible when the ego can be
+% in that location at the horizon: the system of difference constraints
+%    target - pos(lag) >= half lengths + standstill + lag speed x headway
+%    pos(lead) - target >= half lengths + standstill + ego speed x headway
+%    -brake reach <= target - pos(ego) <= accel reach
+%    target <= end of L2 - half ego length - standstill
+% over the projected (constant-velocity) positions is satisfiable. The
+% clingo-dl assignment of target(W,C) is where the ego car would go: its
+% constant-speed position when that is safe (keep_speed/3), else a safe
+% position within its reach.
+%
+% Each candidate has its own variable, so the candidates are independent: the
+% host solves once with the domain heuristic (every possible/3 preferred true),
+% the #maximize makes the command line print the same maximal set.
+% ============================================================================
+
+%*! lc_horizon_ms
+The projection horizon (ms): where the vehicles will be when the lane change is done.
+*%
+#const lc_horizon_ms = 3000.
+
+%*! lc_headway_ms
+Time headway (ms) the follower on the target lane keeps to the ego car, and the ego car to its new leader.
+*%
+#const lc_headway_ms = 1000.
+
+%*! lc_standstill_cm
+Standstill safety distance (cm) to the vehicles around the target location.
+*%
+#const lc_standstill_cm = 200.
+
+%*! lc_max_accel
+Comfortable acceleration of the ego car (cm/s^2) over the horizon.
+*%
+#const lc_max_accel = 200.
+
+%*! lc_max_decel
+Comfortable deceleration of the ego car (cm/s^2) over the horizon.
+*%
+#const lc_max_decel = 300.
+
+%*! lane_change_task(W,T)
+In view W the current task calls for a lane change.
+*%
+lane_change_task(W, T) :- holds_at(W, curr_task(change_lane), true, T).
+lane_change_task(W, T) :- holds_at(W, curr_task(build_sit_aware), true, T).
+
+%*! candidate(W,C,T)
+C = change_lane(Ego,L1,L2,Loc) is a lane change to anticipate in view W.
+*%
+candidate(W, change_lane(Ego,L1,L2,Loc), T) :- lane_change_task(W, T), ego(Ego),
+    lane_of(W, Ego, L1, T), adjacent(L1, L2), free(W, L2, Loc, T).
+
+% Projected centre stations at the horizon (constant velocity).
+projected(W, E, X + V * lc_horizon_ms / 1000, T) :- at(W, E, _, X, _, V, T).
+
+% The vehicles that bound a candidate: lag (behind the location) and lead (ahead of it).
+lag(W, change_lane(E,L1,L2,gap(A,B)), A, T)  :- candidate(W, change_lane(E,L1,L2,gap(A,B)), T).
+lag(W, change_lane(E,L1,L2,ahead(A)), A, T)   :- candidate(W, change_lane(E,L1,L2,ahead(A)), T).
+lead(W, change_lane(E,L1,L2,gap(A,B)), B, T) :- candidate(W, change_lane(E,L1,L2,gap(A,B)), T).
+lead(W, change_lane(E,L1,L2,behind(B)), B, T) :- candidate(W, change_lane(E,L1,L2,behind(B)), T).
+bounding(W, E, T) :- lag(W, _, E, T).
+bounding(W, E, T) :- lead(W, _, E, T).
+bounding(W, E, T) :- candidate(W, _, T), ego(E).
+
+% Anchor each bounding vehicle's projected position.
+&diff{ pos(W,E) - 0 } <= P  :- bounding(W, E, T), projected(W, E, P, T).
+&diff{ 0 - pos(W,E) } <= -P :- bounding(W, E, T), projected(W, E, P, T).
+
+%*! possible(W,C,T)
+The lane change C is possible in view W: its difference constraints are satisfiable.
+*%
+{ possible(W, C, T) } :- candidate(W, C, T).
+#heuristic possible(W, C, T) : candidate(W, C, T). [1@2, true]
+#maximize{ 1@2, W, C, T : possible(W, C, T) }.
+
+%*! keep_speed(W,C,T)
+The possible lane change C can be done at constant speed: the ego car's target is its constant-speed position (preferred; otherwise the target is some safe position within reach).
+*%
+{ keep_speed(W, C, T) } :- possible(W, C, T).
+#heuristic keep_speed(W, C, T) : possible(W, C, T). [1@1, true]
+#maximize{ 1@1, W, C, T : keep_speed(W, C, T) }.
+&diff{ target(W,C) - pos(W,Ego) } <= 0 :- keep_speed(W, C, T), ego(Ego).
+&diff{ pos(W,Ego) - target(W,C) } <= 0 :- keep_speed(W, C, T), ego(Ego).
+
+% Behind the lead, ahead of the lag, with headway and standstill distance.
+&diff{ target(W,C) - pos(W,B) } <= -D :- possible(W, C, T), lead(W, C, B, T), ego(Ego),
+    dimension(B, LB, _), dimension(Ego, LE, _), at(W, Ego, _, _, _, VE, T),
+    D = LB/2 + LE/2 + lc_standstill_cm + VE * lc_headway_ms / 1000.
+&diff{ pos(W,A) - target(W,C) } <= -D :- possible(W, C, T), lag(W, C, A, T), ego(Ego),
+    dimension(A, LA, _), dimension(Ego, LE, _), at(W, A, _, _, _, VA, T),
+    D = LA/2 + LE/2 + lc_standstill_cm + VA * lc_headway_ms / 1000.
+% Within the ego's reach over the horizon.
+&diff{ target(W,C) - pos(W,Ego) } <= R :- possible(W, C, T), ego(Ego),
+    R = lc_max_accel * lc_horizon_ms * lc_horizon_ms / 2000000.
+&diff{ pos(W,Ego) - target(W,C) } <= R :- possible(W, C, T), ego(Ego),
+    R = lc_max_decel * lc_horizon_ms * lc_horizon_ms / 2000000.
+% Before the end of the target lane.
+&diff{ target(W,change_lane(Ego,L1,L2,Loc)) - 0 } <= S :- possible(W, change_lane(Ego,L1,L2,Loc), T),
+    usable_to(L2, End), dimension(Ego, LE, _), S = End - LE/2 - lc_standstill_cm.

@@ -1,0 +1,8 @@
+# The interpretation (L2) and projection (L3) of one view: `world` (sensed) or `driver` (believed).
+string[] entities         # ids of the other vehicles in this view
+Gap[] gaps
+Relation[] relations
+Fluent[] fluents
+string[] events
+LaneChange[] lane_changes
+Position[] positions
