@@ -129,8 +129,8 @@ def read_records(path: str | os.PathLike) -> Iterator[dict]:
 # --------------------------------------------------------------------------- per-frame digest
 
 
-def _location_str(loc: Any) -> str | None:
-    """A lane-change location as the event spells it: gap(R,F), behind(R), ahead(F), empty."""
+def _location_str(loc: Any, to: Any = None) -> str | None:
+    """A lane-change location as the event spells it: gap(R,F), behind(R), ahead(F), empty(L)."""
     if loc is None:
         return None
     if isinstance(loc, str):
@@ -142,6 +142,9 @@ def _location_str(loc: Any) -> str | None:
         return f"behind({loc.get('rear')})"
     if kind == "ahead":
         return f"ahead({loc.get('front')})"
+    if kind == "empty":
+        lane = loc.get("lane", to)
+        return "empty" if lane is None else f"empty({lane})"
     return str(kind)
 
 
@@ -165,7 +168,8 @@ def digest(record: dict, assessment: dict) -> dict:
         xs = {p.get("id"): p.get("x") for p in world.get("positions") or []}
 
     def changes(view: dict) -> list[tuple[int, int, str | None]]:
-        return [(c.get("from"), c.get("to"), _location_str(c.get("location"))) for c in view.get("lane_changes") or []]
+        return [(c.get("from"), c.get("to"), _location_str(c.get("location"), c.get("to")))
+                for c in view.get("lane_changes") or []]
 
     return {
         "frame": assessment.get("frame"),

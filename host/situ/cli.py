@@ -7,7 +7,7 @@ import importlib
 import sys
 
 # Each name is a module situ.commands.<name> with register(subparsers).
-COMMANDS = ["run", "bench", "simulate", "ros", "batch", "report"]
+COMMANDS = ["run", "facts", "bench", "simulate", "ros", "batch", "report"]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -242,6 +242,14 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
             gx0, gx1 = sorted((rear["x"], front["x"]))
             ax.add_patch(Rectangle((gx0, (rear["y"] + front["y"]) / 2 - w * 0.45), gx1 - gx0, w * 0.9,
                                    facecolor="none", edgecolor=sv.ATTENTION_COLOUR, lw=3.0, zorder=7))
+    elif kind == "lane_change" and ego and len(parts) >= 2:
+        try:
+            to_lane = int(parts[1])
+        except ValueError:
+            to_lane = None
+        if to_lane in centres:
+            ax.annotate("", xy=(ego["x"] + 25.0, centres[to_lane]), xytext=(ego["x"] + 3.0, ego["y"]),
+                        arrowprops={"arrowstyle": "-|>", "color": sv.ATTENTION_COLOUR, "lw": 3.0}, zorder=7)
     ax.set_xlim(x0, x1)
     if centres:
         ax.set_ylim(min(centres.values()) - w * 0.75, max(centres.values()) + w * 0.75)

@@ -4,7 +4,9 @@ Shared by the HTML report and the MCAP sink, so both colour a vehicle the same w
 
 - ``known``  (green):  in the driver's picture, believed on the right lane at about the right place;
 - ``wrong``  (orange): in the driver's picture, but with a position error or on the wrong lane;
-- ``missed`` (red):    not in the driver's picture (never perceived, or forgotten).
+- ``missed`` (red):    not in the driver's picture (never perceived, or forgotten) and flagged by
+  the comparison (an unperceived_vehicle or forgotten_vehicle divergence);
+- ``ignored`` (grey):  not in the driver's picture, but not task-relevant (no divergence for it).
 """
 
 from __future__ import annotations
@@ -15,11 +17,13 @@ STATUS_COLOURS = {  # RGBA, 0..1
     "known": (0.20, 0.70, 0.25, 1.0),
     "wrong": (1.00, 0.55, 0.00, 1.0),
     "missed": (0.85, 0.10, 0.10, 1.0),
+    "ignored": (0.62, 0.62, 0.62, 1.0),
 }
 STATUS_LABELS = {
     "known": "known & correct",
     "wrong": "wrong position / lane",
     "missed": "unperceived / forgotten",
+    "ignored": "not known, not task-relevant",
 }
 EGO_COLOUR = (0.15, 0.35, 0.90, 1.0)
 ATTENTION_COLOUR = (1.00, 0.85, 0.00, 1.0)
@@ -40,7 +44,7 @@ def divergence_kinds_by_element(assessment: dict) -> dict[str, set[str]]:
 
 
 def vehicle_status(assessment: dict) -> dict[str, str]:
-    """id -> known / wrong / missed for every vehicle of the world view."""
+    """id -> known / wrong / missed / ignored for every vehicle of the world view."""
     world = assessment.get("world") or {}
     driver = assessment.get("driver") or {}
     believed = set(driver.get("entities") or []) | set(positions(driver))
@@ -50,8 +54,10 @@ def vehicle_status(assessment: dict) -> dict[str, str]:
     status = {}
     for vid in sorted(ids):
         k = kinds.get(vid, set())
-        if vid not in believed or k & {"unperceived_vehicle", "forgotten_vehicle"}:
+        if k & {"unperceived_vehicle", "forgotten_vehicle"}:
             status[vid] = "missed"
+        elif vid not in believed:
+            status[vid] = "ignored"
         elif k & {"position_error", "wrong_lane"}:
             status[vid] = "wrong"
         else:

@@ -20,7 +20,7 @@
 % over the projected (constant-velocity) positions is satisfiable. The
 % clingo-dl assignment of target(W,C) is where the ego car would go: its
 % constant-speed position when that is safe (keep_speed/3), else a safe
-% position within its reach.
+% position within its reach (clingo-dl assigns the rearmost one).
 %
 % Each candidate has its own variable, so the candidates are independent: the
 % host solves once with the domain heuristic (every possible/3 preferred true),
@@ -105,9 +105,9 @@ The possible lane change C can be done at constant speed: the ego car's target i
     D = LA/2 + LE/2 + lc_standstill_cm + VA * lc_headway_ms / 1000.
 % Within the ego's reach over the horizon.
 &diff{ target(W,C) - pos(W,Ego) } <= R :- possible(W, C, T), ego(Ego),
-    R = lc_max_accel * lc_horizon_ms * lc_horizon_ms / 2000000.
+    R = lc_max_accel * (lc_horizon_ms * lc_horizon_ms / 1000) / 2000.  % cm; kept inside 32 bits
 &diff{ pos(W,Ego) - target(W,C) } <= R :- possible(W, C, T), ego(Ego),
-    R = lc_max_decel * lc_horizon_ms * lc_horizon_ms / 2000000.
+    R = lc_max_decel * (lc_horizon_ms * lc_horizon_ms / 1000) / 2000.
 % Before the end of the target lane.
 &diff{ target(W,change_lane(Ego,L1,L2,Loc)) - 0 } <= S :- possible(W, change_lane(Ego,L1,L2,Loc), T),
     usable_to(L2, End), dimension(Ego, LE, _), S = End - LE/2 - lc_standstill_cm.

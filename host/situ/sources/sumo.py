@@ -171,8 +171,19 @@ class SumoSimulation:
                     tor_step = step
                     self.log.tor = t
                     self.driver.notify_tor(t)
-                tor_active = automation and tor_step is not None
-                audio = tor_step is not None and step - tor_step < audio_steps
+
+                visible = sorted((vid for vid, s in states.items()
+                                  if math.hypot(s["x"] - ego["x"], s["y"] - ego["y"]) <= c.sensor_range))
+                pose = EgoPose(x=ego["x"], y=ego["y"], yaw=ego["yaw"], lane=ego["lane"],
+                               length=ego["length"], width=ego["width"],
+                               left_lane_exists=(ego["lane"] + 1) in self.layout.lanes)
+                objects = [SceneObject(id=vid, x=states[vid]["x"], y=states[vid]["y"], lane=states[vid]["lane"],
+                                       length=states[vid]["length"], width=states[vid]["width"],
+                                       height=states[vid]["height"], type=states[vid]["type"])
+                           for vid in visible]
+                self.driver.step(t, pose, objects)
+
+                # what the driver does: take over, then start the lane change to the left
                 if automation and self.driver.takeover_due(t):
                     automation = False
                     self.log.takeover = t
@@ -185,17 +196,8 @@ class SumoSimulation:
                 if self.log.lane_change is None and ego["lane"] != start_lane:
                     self.log.lane_change = t
                     self.log.lane_change_from, self.log.lane_change_to = start_lane, ego["lane"]
-
-                visible = sorted((vid for vid, s in states.items()
-                                  if math.hypot(s["x"] - ego["x"], s["y"] - ego["y"]) <= c.sensor_range))
-                pose = EgoPose(x=ego["x"], y=ego["y"], yaw=ego["yaw"], lane=ego["lane"],
-                               length=ego["length"], width=ego["width"],
-                               left_lane_exists=(ego["lane"] + 1) in self.layout.lanes)
-                objects = [SceneObject(id=vid, x=states[vid]["x"], y=states[vid]["y"], lane=states[vid]["lane"],
-                                       length=states[vid]["length"], width=states[vid]["width"],
-                                       height=states[vid]["height"], type=states[vid]["type"])
-                           for vid in visible]
-                self.driver.step(t, pose, objects)
+                tor_active = automation and tor_step is not None
+                audio = tor_step is not None and step - tor_step < audio_steps
                 if step % every:
                     continue
                 gaze = self.driver.sample(t, pose, objects)

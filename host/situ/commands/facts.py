@@ -1,0 +1,48 @@
+"""`situ facts RECORDING --frame N`: the facts the host feeds the KB for frame N, as a .lp file.
+
+For inspecting the KB with the clingo command line:
+    situ facts fixtures/default.jsonl --frame 42 > /tmp/f42.lp
+    python -m clingodl kb/main.lp /tmp/f42.lp
+The frames before N are assessed first, so the carried state is included.
+"""
+
+from __future__ import annotations
+
+import sys
+
+
+def register(sub) -> None:
+    p = sub.add_parser("facts", help="print the input facts of one frame (for python -m clingodl kb/main.lp FILE)")
+    p.add_argument("recording")
+    p.add_argument("--frame", type=int, required=True, help="frame number (0-based, as in the output)")
+    p.add_argument("--out", help="write to this file instead of standard output")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..pipeline import Assessor
+    from ..sources import read_records
+
+    captured = []
+    assessor = Assessor(source=args.recording)
+    solve = assessor.reasoner.solve
+
+    def capture(facts, budget=None):
+        captured[:] = facts
+        return solve(facts, budget)
+
+    assessor.reasoner.solve = capture
+    for record in read_records(args.recording):
+        result = assessor.feed(record)
+        if result is not None and result.frame == args.frame:
+            break
+    else:
+        print(f"situ: {args.recording} has no frame {args.frame}", file=sys.stderr)
+        return 1
+    text = f"% facts of frame {args.frame} of {args.recording} (situ facts)\n" + "".join(f"{s}.\n" for s in captured)
+    if args.out:
+        with open(args.out, "w", encoding="utf-8") as f:
+            f.write(text)
+    else:
+        sys.stdout.write(text)
+    return 0

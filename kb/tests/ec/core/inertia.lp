@@ -1,0 +1,24 @@
+% Textbook cases of the step-form event calculus (no sensing involved):
+% f persists by inertia; g is terminated; h is initiated; k is initiated and
+% terminated at the same step (initiation wins); two events at once; a
+% functional fluent takes a new value and loses the old one; r is released.
+now(1). step(0,1). clock(1,1000).
+holds_at(world,f,true,0).
+holds_at(world,g,true,0).
+holds_at(world,speed_class,slow,0).
+holds_at(world,r,true,0).
+occurs_at(world,e1,1). occurs_at(world,e2,1). occurs_at(world,e3,1).
+terminates(world,e1,g).
+initiates(world,e2,h,true).
+initiates(world,e2,k,true). terminates(world,e3,k).
+initiates(world,e3,speed_class,fast).
+releases(world,r,1).
+% must: holds_at(world,f,true,1)
+% must: holds_at(world,h,true,1)
+% must: holds_at(world,k,true,1)
+% must: holds_at(world,speed_class,fast,1)
+% must: was(world,g,true,1)
+% must_not: holds_at(world,g,true,1)
+% must_not: holds_at(world,speed_class,slow,1)
+% must_not: holds_at(world,r,true,1)
+% must_not: first_frame(1)

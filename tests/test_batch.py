@@ -1,0 +1,149 @@
+"""situ batch: a study on a local Dask cluster of two workers, and the summary's definitions."""
+
+from __future__ import annotations
+
+import json
+
+import pandas as pd
+import pytest
+
+from situ import batch
+from situ.cli import main
+from situ.synthetic import takeover_drive, write_study
+
+DURATION = 7.0  # seconds per synthetic drive (70 frames): keeps the study a few seconds long
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    root = tmp_path_factory.mktemp("study")
+    inputs = write_study(root / "in", 3, broken=1, duration=DURATION)
+    out = root / "out"
+    code = main(["batch", str(root / "in"), "--out", str(out), "--workers", "2", "--no-progress"])
+    return {"inputs": inputs, "out": out, "code": code}
+
+
+def _expected(seed: int) -> dict:
+    """What the input itself says: TOR, take-over (automation off) and lane change times."""
+    frames = [r for r in takeover_drive(seed=seed, duration=DURATION) if "t" in r]
+    tor = next(f["t"] for f in frames if f["automation"]["takeover_request"])
+    off = next(f["t"] for f in frames if not f["automation"]["ego_automation_state"])
+    lc = next(b["t"] for a, b in zip(frames, frames[1:]) if a["ego"]["current_lane"] != b["ego"]["current_lane"])
+    return {"frames": len(frames), "tor": tor, "takeover": off, "lane_change": lc}
+
+
+def test_summary_has_a_row_per_drive_and_the_broken_one_failed(study):
+    assert study["code"] == 1  # one drive failed; the others were still assessed
+    df = pd.read_parquet(study["out"] / "summary.parquet")
+    csv = pd.read_csv(study["out"] / "summary.csv")
+    assert list(df.columns) == batch.SUMMARY_COLUMNS
+    assert list(csv.columns) == batch.SUMMARY_COLUMNS
+    assert len(df) == len(csv) == 4
+    assert sorted(df["drive"]) == ["broken_000", "drive_000", "drive_001", "drive_002"]
+    bad = df[df["drive"] == "broken_000"].iloc[0]
+    assert bad["status"] == "error"
+    assert "JSON" in bad["error"]
+    assert pd.isna(bad["tor_t"])
+    ok = df[df["status"] == "ok"]
+    assert len(ok) == 3 and ok["error"].isna().all()
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_take_over_metrics_match_the_input(study, seed):
+    df = pd.read_parquet(study["out"] / "summary.parquet")
+    row = df[df["drive"] == f"drive_{seed:03d}"].iloc[0]
+    exp = _expected(seed)
+    assert row["frames"] == exp["frames"]
+    assert row["tor_index"] == 0
+    assert row["tor_t"] == pytest.approx(exp["tor"])
+    assert row["takeover_t"] == pytest.approx(exp["takeover"])
+    assert row["takeover_time"] == pytest.approx(exp["takeover"] - exp["tor"])
+    assert row["lane_change_t"] == pytest.approx(exp["lane_change"])
+    assert (row["lane_change_from"], row["lane_change_to"]) == (-3, -2)
+    assert row["window_start_t"] == pytest.approx(exp["tor"])
+    assert row["window_end_t"] == pytest.approx(exp["lane_change"])
+    for level in ("l1", "l2", "l3"):
+        assert 0.0 <= row[f"{level}_min"] <= row[f"{level}_mean"] <= 1.0
+    # the synthetic driver glances at the left lane shortly after the TOR
+    assert 0.0 < row["left_lane_fixation_time"] < exp["lane_change"] - exp["tor"]
+    times = json.loads(row["relevant_fixation_times"])
+    assert len(times) == row["relevant_vehicles"] >= 1
+    assert row["relevant_fixated"] == sum(v is not None for v in times.values())
+    kinds = json.loads(row["divergence_kinds"])
+    assert sum(kinds.values()) == row["divergences"]
+    assert all(row[f"div_{k}"] == kinds.get(k, 0) for k in batch.DIVERGENCE_KINDS)
+    assert row["lane_change_in_projection"] in (True, False)
+
+
+def test_per_frame_files(study):
+    drives = study["out"] / "drives"
+    for seed in range(3):
+        lines = (drives / f"drive_{seed:03d}.jsonl").read_text().splitlines()
+        assert len(lines) == _expected(seed)["frames"]
+        first = json.loads(lines[0])
+        assert {"frame", "t", "world", "driver", "awareness"} <= set(first)
+    assert not (drives / "broken_000.jsonl").exists()  # only complete drives; the partial stays aside
+    assert (drives / "broken_000.jsonl.partial").exists()
+    meta = json.loads((study["out"] / "batch.json").read_text())
+    assert meta["workers"] == 2
+    assert [d["status"] for d in meta["drives"]] == ["error", "ok", "ok", "ok"]
+
+
+# --------------------------------------------------------------------------- summarise(), by hand
+
+
+def _frame(t, tor=False, events=(), lanes=None, fixated=(), world_lc=(), driver_lc=(), levels=(0.5, 0.5, 0.5),
+           divs=(), ego_x=0.0, xs=None):
+    return {"frame": int(round(t * 10)), "t": t, "tor": tor, "ego_x": ego_x, "x": xs or {},
+            "events": list(events), "lane": lanes or {}, "world_lc": list(world_lc), "driver_lc": list(driver_lc),
+            "fixated": list(fixated), "l1": levels[0], "l2": levels[1], "l3": levels[2], "divs": list(divs)}
+
+
+def test_summarise_episode_definitions():
+    lanes = {"a": "left", "b": "same", "c": "left", "far": None, "away": "right"}
+    xs = {"a": 10.0, "b": 50.0, "c": -20.0, "far": 5.0, "away": 150.0}
+    lc = (-3, -2, "gap(c,a)")
+    frames = [
+        _frame(0.0, lanes=lanes, xs=xs, fixated=["a"]),                      # before the TOR: not counted
+        _frame(1.0, tor=True, lanes=lanes, xs=xs, levels=(0.2, 0.1, 0.0),
+               divs=[("unperceived_vehicle", "a"), ("unperceived_vehicle", "c")]),
+        _frame(1.5, tor=True, lanes=lanes, xs=xs, fixated=["b"], world_lc=[lc],
+               divs=[("unperceived_vehicle", "a")]),
+        _frame(2.0, tor=True, lanes=lanes, xs=xs, fixated=["a"], events=["takeover_manual"],
+               divs=[("impossible_lane_change", "change_lane(-3,-2,empty(-2))")]),
+        _frame(3.0, tor=True, lanes=lanes, xs=xs, events=["change_lane(ego,-3,-2,gap(c,a))"], levels=(1.0, 0.9, 1.0)),
+        _frame(4.0, tor=True, lanes=lanes, xs=xs, fixated=["c"], levels=(0.0, 0.0, 0.0)),  # after the window
+    ]
+    (row,) = batch.summarise(frames)
+    assert row["tor_t"] == 1.0 and row["tor_frame"] == 10
+    assert row["takeover_time"] == 1.0
+    assert row["lane_change_time"] == 2.0 and row["lane_change_location"] == "gap(c,a)"
+    assert row["lane_change_in_projection"] is True
+    assert row["lane_change_location_in_projection"] is True
+    assert row["lane_change_in_driver_projection"] is False
+    assert row["left_lane_fixation_time"] == 1.0  # "a" at t=2.0; the fixation before the TOR does not count
+    assert json.loads(row["relevant_fixation_times"]) == {"a": 1.0, "b": 0.5, "c": 3.0}  # "away": 150 m
+    assert (row["relevant_vehicles"], row["relevant_fixated"], row["relevant_fixation_max"]) == (3, 3, 3.0)
+    assert row["window_frames"] == 4 and row["window_end_t"] == 3.0
+    assert row["l1_min"] == 0.2 and row["l1_mean"] == pytest.approx((0.2 + 0.5 + 0.5 + 1.0) / 4)
+    assert row["divergences"] == 3 and row["divergence_frames"] == 4
+    assert json.loads(row["divergence_kinds"]) == {"impossible_lane_change": 1, "unperceived_vehicle": 2}
+
+
+def test_summarise_two_take_overs_no_lane_change_and_no_tor():
+    frames = [_frame(0.0, tor=True), _frame(0.5, tor=True, events=["takeover_manual"]), _frame(1.0),
+              _frame(2.0, tor=True), _frame(2.5, tor=True, world_lc=[(-3, -1, "empty")])]
+    rows = batch.summarise(frames)
+    assert [r["tor_index"] for r in rows] == [0, 1]
+    assert rows[0]["takeover_time"] == 0.5 and rows[1]["takeover_time"] is None
+    assert rows[1]["lane_change_t"] is None and rows[1]["lane_change_in_projection"] is None
+    assert rows[1]["window_end_t"] == 2.5  # no lane change: to the end of the episode
+    (row,) = batch.summarise([_frame(0.0), _frame(0.1)])
+    assert row["tor_t"] is None and row["window_frames"] == 2 and row["status"] == "ok"
+
+
+def test_unique_drive_names(tmp_path):
+    paths = [tmp_path / "a" / "drive.jsonl", tmp_path / "b" / "drive.jsonl", tmp_path / "x y.bag"]
+    assert batch.drive_names(paths) == ["drive", "drive-2", "x_y"]
+    assert batch.parse_change_lane("change_lane(ego,-3,-2,empty(-2))") == (-3, -2, "empty(-2)")
+    assert batch.parse_change_lane("change_lane(v1,-3,-2,empty(-2))") is None
