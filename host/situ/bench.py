@@ -1,0 +1,236 @@
+"""Benchmarks: where every millisecond of a frame goes (`situ bench`).
+
+Generates highway scenes of N vehicles on 3 lanes (seeded), runs the full
+per-frame pipeline (perception, memory, facts, grounding, solving with
+clingo-dl, draining, comparison) and prints per vehicle count the median and
+95th-percentile ms per frame, frames per second, the split across stages,
+the ground program size and the peak memory. In the same run: the
+straightforward baseline (a new problem text per frame, parsed by a fresh
+clingo-dl control, no caching of the KB or of symbols) and the clingo
+command line alone on the same frame programs (the floor the host adds to).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import random
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from .config import Config
+from .frame import Road, parse_frame, parse_road
+from .kb import main_file
+from .pipeline import Assessor
+
+LANES = (-1, -2, -3)
+LANE_Y = {-1: -1.6, -2: -4.8, -3: -8.0}
+
+
+def scene_records(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0) -> list[dict]:
+    """A road record and `frames` frames: N vehicles spread over 3 lanes around the ego car."""
+    rng = random.Random(seed)
+    per_lane = max(1, vehicles // 3)
+    spacing = 30.0
+    traffic = []
+    for k in range(vehicles):
+        lane = LANES[k % 3]
+        slot = k // 3
+        x0 = 500.0 + (slot - per_lane / 2) * spacing + rng.uniform(-5, 5)
+        traffic.append({"id": f"v{k}", "lane": lane, "x0": x0, "speed": rng.uniform(24.0, 27.0),
+                        "type": "truck" if rng.random() < 0.15 else "car"})
+    records = [{"road": {"lanes": list(LANES), "lane_ends": [{"lane": -3, "x": 5000.0}]}}]
+    look = None
+    for f in range(frames):
+        t = round(f / rate, 4)
+        ego_x = 500.0 + 25.0 * t
+        if f % 6 == 0:   # a new glance every 0.3 s, at one of the 8 nearest vehicles
+            near = sorted(traffic, key=lambda v: abs(v["x0"] + v["speed"] * t - ego_x))[:8]
+            look = rng.choice(near)["id"] if near else None
+        vs = []
+        for v in traffic:
+            length, width = (12.0, 2.5) if v["type"] == "truck" else (4.5, 1.8)
+            vs.append({"ID": v["id"], "type": v["type"],
+                       "position": [round(v["x0"] + v["speed"] * t, 3), LANE_Y[v["lane"]], 0.0],
+                       "orientation": [0.0, 0.0, 0.0], "velocities": [v["speed"], 0.0, 0.0],
+                       "acceleration": [0.0, 0.0, 0.0], "dimension": [length, width, 1.5], "lane": v["lane"],
+                       "fixation_probability": 0.9 if v["id"] == look else 0.05,
+                       "fixation_time": 200 if v["id"] == look else 0})
+        tor = f >= 10
+        records.append({
+            "t": t,
+            "ego": {"ID": "ego", "type": "car", "position": [ego_x, LANE_Y[-2], 0.0], "orientation": [0.0, 0.0, 0.0],
+                    "velocities": [25.0, 0.0, 0.0], "indicator_left": False, "indicator_right": False,
+                    "acceleration": 0.0, "current_speed_limit": 120, "current_lane": -2, "dimension": [4.8, 1.9, 1.5]},
+            "automation": {"takeover_request": tor, "time_until_odd_boundary": 8.0 if tor else 0.0,
+                           "criticality_level": 2 if tor else 0, "takeover_reason": "construction_site" if tor else "",
+                           "ego_automation_state": f < frames // 2},
+            "vehicles": vs,
+            "audio_signal": 10 <= f < 40,
+        })
+    return records
+
+
+def _frames(records: list[dict]):
+    road = parse_road(records[0])
+    out, previous = [], None
+    for i, r in enumerate(records[1:]):
+        frame = parse_frame(r, index=i, road=road, previous_t=previous)
+        previous = frame.t
+        out.append(frame)
+    return road, out
+
+
+def _percentile(values: list[float], q: float) -> float:
+    values = sorted(values)
+    return values[min(len(values) - 1, int(round(q * (len(values) - 1))))]
+
+
+def run_pipeline(road: Road, frames, config: Config) -> dict:
+    assessor = Assessor(config=config, road=road, statistics=True)
+    per_frame, stages = [], {"host_before": [], "ground": [], "solve": [], "drain": []}
+    for frame in frames:
+        t0 = time.perf_counter()
+        assessor.step(frame)
+        per_frame.append(time.perf_counter() - t0)
+        for k in stages:
+            stages[k].append(assessor.timings[k])
+    warm = per_frame[5:] or per_frame
+    median = statistics.median(warm)
+    return {
+        "median_ms": median * 1000,
+        "p95_ms": _percentile(warm, 0.95) * 1000,
+        "fps": 1.0 / median,
+        "stages_ms": {k: statistics.median(v[5:] or v) * 1000 for k, v in stages.items()},
+        "ground_atoms": assessor.sizes.get("atoms"),
+        "ground_rules": assessor.sizes.get("rules"),
+        "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+    }
+
+
+def run_baseline(road: Road, frames) -> dict:
+    """The paper's straightforward way: per frame a new problem text (KB + facts), parsed and solved afresh."""
+    import clingo
+    from clingo import ast
+    from clingodl import ClingoDLTheory
+
+    from .facts import Symbols, frame_symbols
+    from .memory import Memory
+    from .perception import Perception
+
+    perception, memory = Perception(), Memory()
+    kb_text = Path(main_file()).read_text(encoding="utf-8")
+    carried, previous, per_frame = [], None, []
+    for frame in frames:
+        t0 = time.perf_counter()
+        fixations = perception.fixations(frame)
+        memory.predict(frame.t)
+        facts = frame_symbols(frame, road, frame.index, previous, memory.rows(), fixations, carried, Symbols())
+        program = "".join(f"{s}.\n" for s in facts)
+        theory = ClingoDLTheory()
+        ctl = clingo.Control(["--heuristic=Domain", "--opt-mode=ignore", "--warn=none"])
+        theory.register(ctl)
+        with ast.ProgramBuilder(ctl) as builder:
+            ast.parse_files([str(main_file())], lambda s: theory.rewrite_ast(s, builder.add))
+            ast.parse_string(program, lambda s: theory.rewrite_ast(s, builder.add))
+        ctl.ground([("base", [])])
+        theory.prepare(ctl)
+        found = []
+        ctl.solve(on_model=lambda m: found.append([s for s in m.symbols(shown=True)]))
+        carried = [s for s in found[-1] if s.name == "holds_at"]
+        known = {s.arguments[1].arguments[0].string for s in carried
+                 if s.arguments[0].name == "driver" and s.arguments[1].name == "known"}
+        for v in frame.vehicles:
+            if v.id in known:
+                memory.update(v.id, v.position[:2], v.velocities[:2], v.type, v.dimension[0], v.dimension[1], v.lane)
+        memory.retain(known)
+        previous = frame.index
+        per_frame.append(time.perf_counter() - t0)
+    del kb_text
+    warm = per_frame[2:] or per_frame
+    return {"median_ms": statistics.median(warm) * 1000, "fps": 1.0 / statistics.median(warm)}
+
+
+def run_cli_floor(road: Road, frames, samples: int = 5) -> dict | None:
+    """The clingo-dl command line alone on the same frame programs (its own reported solving time)."""
+    from .facts import Symbols, frame_symbols
+
+    assessor = Assessor(road=road)
+    captured = []
+    solve = assessor.reasoner.solve
+
+    def capture(facts, budget=None):
+        captured.append(list(facts))
+        return solve(facts, budget)
+
+    assessor.reasoner.solve = capture
+    for frame in frames[: 10 + samples]:
+        assessor.step(frame)
+    times = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for k, facts in enumerate(captured[10:]):
+            path = Path(tmp) / f"frame{k}.lp"
+            path.write_text("".join(f"{s}.\n" for s in facts), encoding="utf-8")
+            out = subprocess.run([sys.executable, "-m", "clingodl", str(main_file()), str(path),
+                                  "--heuristic=Domain", "--opt-mode=ignore", "--quiet=2", "--stats"],
+                                 capture_output=True, text=True)
+            for line in out.stdout.splitlines():
+                if line.startswith("Time"):
+                    times.append(float(line.split(":")[1].split("s")[0]))
+                    break
+    if not times:
+        return None
+    return {"median_ms": statistics.median(times) * 1000}
+
+
+def bench(counts=(20, 50, 100, 200, 400), frames: int = 200, baseline_frames: int = 30, seed: int = 1,
+          baseline: bool = True, cli: bool = True) -> list[dict]:
+    results = []
+    for n in counts:
+        road, fs = _frames(scene_records(n, frames, seed))
+        row = {"vehicles": n, "frames": len(fs), **run_pipeline(road, fs, Config())}
+        if baseline:
+            base = run_baseline(road, fs[:baseline_frames])
+            row["baseline_median_ms"] = base["median_ms"]
+            row["speedup_vs_baseline"] = base["median_ms"] / row["median_ms"]
+        if cli:
+            floor = run_cli_floor(road, fs)
+            row["cli_median_ms"] = floor["median_ms"] if floor else None
+        results.append(row)
+        print(_line(row), file=sys.stderr, flush=True)
+    return results
+
+
+def _line(r: dict) -> str:
+    s = r["stages_ms"]
+    text = (f"{r['vehicles']:4d} vehicles: median {r['median_ms']:7.2f} ms  p95 {r['p95_ms']:7.2f} ms  "
+            f"{r['fps']:7.1f} frames/s | host {s['host_before']:.2f} ground {s['ground']:.2f} "
+            f"solve {s['solve']:.2f} drain {s['drain']:.2f} ms | ground {r['ground_atoms']} atoms "
+            f"{r['ground_rules']} rules | peak RSS {r['peak_rss_mb']:.0f} MB")
+    if "baseline_median_ms" in r:
+        text += f" | baseline {r['baseline_median_ms']:.2f} ms ({r['speedup_vs_baseline']:.1f}x)"
+    if r.get("cli_median_ms") is not None:
+        text += f" | clingo CLI {r['cli_median_ms']:.2f} ms"
+    return text
+
+
+def summary(results: list[dict]) -> str:
+    by = {r["vehicles"]: r for r in results}
+    lines = []
+    if 20 in by and 200 in by:
+        ratio = by[200]["median_ms"] / by[20]["median_ms"]
+        lines.append(f"time per frame at 200 vs 20 vehicles: {ratio:.1f}x (target <= 12x)")
+    if 20 in by:
+        r = by[20]
+        s = r["stages_ms"]
+        host = s["host_before"] + s["drain"]
+        lines.append(f"20 vehicles: {r['fps']:.0f} frames/s (target >= 300); host share "
+                     f"{100 * host / r['median_ms']:.0f}% of a frame (target <= 30%)")
+    if 200 in by:
+        lines.append(f"200 vehicles: {by[200]['fps']:.0f} frames/s (target >= 30)")
+    return "\n".join(lines)

@@ -1,0 +1,33 @@
+"""`situ bench`: per-frame cost of the full pipeline, the baseline and the clingo CLI floor."""
+
+from __future__ import annotations
+
+import json
+import platform
+import sys
+
+
+def register(sub) -> None:
+    p = sub.add_parser("bench", help="benchmark the per-frame pipeline for 20..400 vehicles")
+    p.add_argument("--vehicles", type=int, nargs="+", default=[20, 50, 100, 200, 400])
+    p.add_argument("--frames", type=int, default=200, help="frames per vehicle count")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--no-baseline", action="store_true", help="skip the straightforward baseline")
+    p.add_argument("--no-cli", action="store_true", help="skip the clingo command-line floor")
+    p.add_argument("--json", help="also write the figures as JSON to this file")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..bench import bench, summary
+
+    print(f"situ bench: {platform.processor() or platform.machine()}, Python {platform.python_version()}, "
+          f"one process (one core), {args.frames} frames per size", file=sys.stderr)
+    results = bench(tuple(args.vehicles), frames=args.frames, seed=args.seed,
+                    baseline=not args.no_baseline, cli=not args.no_cli)
+    text = summary(results)
+    print(text)
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump({"results": results, "summary": text}, f, indent=2)
+    return 0
