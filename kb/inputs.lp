@@ -6,8 +6,8 @@
 % Units   : integers only: lengths in cm, speeds in cm/s, times in ms,
 %           probabilities in percent (the host converts SI floats at the boundary).
 % Time    : a time point is a frame index T; the previous assessed frame is P,
-%           linked by step(P,T). The host carries holds_at(W,F,V,P) from the
-%           previous solve (see ec/core.lp).
+%           linked by step(P,T). The host carries the fluent values of the
+%           previous solve in as was(W,F,V,T) (see ec/core.lp).
 % ============================================================================
 
 %*! now(T)
@@ -115,7 +115,7 @@ Current speed limit for the ego vehicle in km/h.
 *%
 #defined speed_limit/2.
 
-%*! holds_at(W,F,V,P)
-Carried state: fluent F had value V in view W at the previous frame P (ec/core.lp derives it for the current frame).
+%*! was(W,F,V,T)
+Carried state: fluent F had value V in view W at the frame before T. The host turns each holds_at(W,F,V,P) of the previous solve into was(W,F,V,T); keeping the two names apart keeps the program stratified, so the grounder evaluates each frame in one pass.
 *%
-#defined holds_at/4.
+#defined was/4.

@@ -24,7 +24,7 @@
 #show gap_lane/4.
 #show free/4.
 #show occurs_at/3.
-#show holds_at(W,F,V,T) : holds_at(W,F,V,T), now(T).
+#show holds_at/4.
 #show possible/3.
 #show keep_speed/3.
 #show divergence/4.

@@ -166,7 +166,7 @@ def element_text(kind: str, element: clingo.Symbol) -> str:
     return text(element)
 
 
-def drain(model: Model, frame: int, t: float, dimensions: dict[str, tuple[float, float]]) -> Assessment:
+def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tuple[float, float]]) -> Assessment:
     views = {"world": View(), "driver": View()}
     stations: dict[tuple[str, str], int] = {}
     for s in model.get("at"):
@@ -174,10 +174,11 @@ def drain(model: Model, frame: int, t: float, dimensions: dict[str, tuple[float,
         eid = e.string
         stations[(w.name, eid)] = x.number
         length, width = dimensions.get(eid, (0.0, 0.0))
-        views[w.name].positions.append(Position(eid, lane.number, metres(x.number), metres(y.number),
-                                                metres(v.number), length, width))
-    for s in model.get("vehicle"):
-        views[s.arguments[0].name].entities.append(s.arguments[1].string)
+        view = views[w.name]
+        view.positions.append(Position(eid, lane.number, metres(x.number), metres(y.number),
+                                       metres(v.number), length, width))
+        if eid != ego:
+            view.entities.append(eid)
 
     lanes: dict[tuple[str, clingo.Symbol], int] = {}
     for s in model.get("gap_lane"):

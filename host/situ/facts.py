@@ -139,7 +139,7 @@ class SpeedLimit(Predicate, name="speed_limit"):
     t = IntegerField
 
 
-class HoldsAt(Predicate, name="holds_at"):
+class Was(Predicate, name="was"):
     view = ConstantField
     fluent = RawField
     value = RawField
@@ -149,7 +149,7 @@ class HoldsAt(Predicate, name="holds_at"):
 INPUT_PREDICATES = [Now, Step, Clock, Lane, LaneEndFact, EgoFact, Entity, Dimension, Sensed,
                     Predicted, RowNext, RowFirst, Fixation, AutomationState, TakeoverRequest,
                     TimeUntilOddBoundary, CriticalityLevel, TakeoverReason, Audio, Indicator,
-                    SpeedLimit, HoldsAt]
+                    SpeedLimit, Was]
 _UNIFIER = SymbolPredicateUnifier(predicates=INPUT_PREDICATES)
 
 
@@ -224,14 +224,16 @@ class MemoryRow:
 def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
                   memory: Sequence[MemoryRow], fixations: dict[str, tuple[float, float]],
                   carried: Sequence[clingo.Symbol], cache: Symbols) -> list[clingo.Symbol]:
-    """All input facts of one frame. `fixations` maps vehicle id -> (probability, ms)."""
+    """All input facts of one frame. `fixations` maps vehicle id -> (probability, ms);
+    `carried` are the holds_at/4 atoms of the previous frame's model."""
     S = cache.string
     N = cache.number
     T = N(t)
     out: list[clingo.Symbol] = [Function("now", [T]), Function("clock", [T, Number(ms(frame.t))])]
     if previous is not None:
         out.append(Function("step", [N(previous), T]))
-    out.extend(carried)
+        # holds_at(W,F,V,P) of the previous solve -> was(W,F,V,T)
+        out.extend(Function("was", [*s.arguments[:3], T]) for s in carried)
 
     ego = frame.ego
     lanes = set(road.lanes) if road is not None and road.lanes is not None else None

@@ -1,9 +1,9 @@
 """Loading the knowledge base (kb/main.lp) for the host.
 
 The KB is parsed once per process and rewritten for clingo-dl (its &diff
-atoms become the theory's own), and kept as program text of the KB alone:
-each frame's Control adds that text and then the frame's facts through the
-backend, so no input ever becomes program text.
+atoms become the theory's own); each frame's Control gets those statements
+and then the frame's facts through the backend, so no input ever becomes
+program text.
 """
 
 from __future__ import annotations
@@ -27,19 +27,39 @@ def main_file() -> Path:
     return kb_dir() / "main.lp"
 
 
+# What the host drains from a model (main.lp's #show serves the command line).
+HOST_SHOW = ["at/7", "rel_long/4", "rel_lane/4", "rel_order/4", "gap_size/4", "gap_lane/4",
+             "holds_at/4", "occurs_at/3", "possible/3", "divergence/4", "score/3"]
+_SHOWS = (ast.ASTType.ShowSignature, ast.ASTType.ShowTerm)
+
+
 @lru_cache(maxsize=8)
-def rewritten_program(path: str | None = None) -> str:
-    """The KB (main.lp and its includes, or any .lp file) rewritten for clingo-dl, as text."""
+def rewritten_statements(path: str | None = None, host_show: bool = False) -> tuple[ast.AST, ...]:
+    """The KB (main.lp and its includes, or any .lp file) parsed and rewritten for clingo-dl.
+
+    Adding these statements to a Control with a ProgramBuilder costs a fifth
+    of parsing the text again. With host_show, the KB's #show statements give
+    way to HOST_SHOW."""
     theory = ClingoDLTheory()
-    out: list[str] = []
-    files = [str(path or main_file())]
+    out: list[ast.AST] = []
 
     def keep(stm: ast.AST) -> None:
-        if stm.ast_type != ast.ASTType.Comment:
-            out.append(str(stm))
+        if stm.ast_type == ast.ASTType.Comment:
+            return
+        if host_show and stm.ast_type in _SHOWS:
+            return
+        out.append(stm)
 
-    ast.parse_files(files, lambda stm: theory.rewrite_ast(stm, keep))
-    return "\n".join(out) + "\n"
+    ast.parse_files([str(path or main_file())], lambda stm: theory.rewrite_ast(stm, keep))
+    if host_show:
+        shows = "#show.\n" + "".join(f"#show {signature}.\n" for signature in HOST_SHOW)
+        ast.parse_string(shows, keep)
+    return tuple(out)
+
+
+def rewritten_program(path: str | None = None, host_show: bool = False) -> str:
+    """The same as program text (for tests and the command line)."""
+    return "\n".join(str(s) for s in rewritten_statements(path, host_show)) + "\n"
 
 
 _CONST = re.compile(r"^\s*#const\s+([a-z][A-Za-z0-9_]*)\s*=\s*(-?\d+)\s*\.", re.M)

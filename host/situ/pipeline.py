@@ -81,7 +81,7 @@ class Assessor:
         dimensions[frame.ego.id] = (frame.ego.dimension[0], frame.ego.dimension[1])
         for row in self.memory.rows():
             dimensions.setdefault(row.id, (row.length, row.width))
-        assessment = drain(model, frame.index, frame.t, dimensions)
+        assessment = drain(model, frame.index, frame.t, frame.ego.id, dimensions)
         self._carry(model, frame)
         t3 = time.perf_counter()
         self.timings = {"host_before": t1 - t0 + model.timings["facts"], "ground": model.timings["ground"],

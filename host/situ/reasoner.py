@@ -1,7 +1,7 @@
 """The reasoner (S3): one clingo-dl solve of kb/main.lp per frame.
 
-Each frame gets a fresh clingo.Control (about 0.1 ms): the KB text (parsed
-once per process, see kb.py) is added, the frame's facts go in through the
+Each frame gets a fresh clingo.Control (about 0.1 ms): the KB's statements
+(parsed once per process, see kb.py) are added, the frame's facts go in through the
 backend as symbols, the program is grounded and solved once. The domain
 heuristic makes the first model hold every possible lane change (each has its
 own difference-logic variable, so they are independent), so optimisation is
@@ -17,7 +17,9 @@ from typing import Sequence
 import clingo
 from clingodl import ClingoDLTheory
 
-from .kb import rewritten_program
+from clingo import ast
+
+from .kb import rewritten_statements
 
 BASE_ARGS = ["--heuristic=Domain", "--opt-mode=ignore", "--warn=none", "--models=1"]
 
@@ -39,9 +41,10 @@ class Model:
 
 
 class Reasoner:
-    def __init__(self, clingo_args: Sequence[str] = (), program: str | None = None, statistics: bool = False):
+    def __init__(self, clingo_args: Sequence[str] = (), statements: Sequence[ast.AST] | None = None,
+                 statistics: bool = False):
         self.args = BASE_ARGS + list(clingo_args)
-        self.program = program if program is not None else rewritten_program()
+        self.statements = statements if statements is not None else rewritten_statements(host_show=True)
         self.statistics = statistics
 
     def solve(self, facts: Sequence[clingo.Symbol], budget_s: float | None = None) -> Model:
@@ -49,7 +52,10 @@ class Reasoner:
         theory = ClingoDLTheory()
         ctl = clingo.Control(self.args + (["--stats"] if self.statistics else []))
         theory.register(ctl)
-        ctl.add("base", [], self.program)
+        with ast.ProgramBuilder(ctl) as builder:
+            add = builder.add
+            for statement in self.statements:
+                add(statement)
         with ctl.backend() as backend:
             add_atom, add_rule = backend.add_atom, backend.add_rule
             for symbol in facts:

@@ -1,10 +1,10 @@
 % ============================================================================
 % ec/core.lp -- the discrete event calculus in step form, per view.
 %
-% Input : holds_at/4 at the previous frame P (carried by the host), step/2,
-%         now/1, occurs_at/3, initiates/4, terminates/3, releases/3,
+% Input : was/4 (the values at the previous frame, carried by the host),
+%         step/2, now/1, occurs_at/3, initiates/4, terminates/3, releases/3,
 %         initially/3 (from the task and epistemic files).
-% Output: holds_at/4 at the current frame T, was/4, first_frame/1.
+% Output: holds_at/4 at the current frame T, first_frame/1.
 %
 % Fluents are functional: holds_at(W,F,V,T) says fluent F has value V in view
 % W at frame T. An event at T takes effect at T (it happened between P and T):
@@ -26,11 +26,6 @@
 T is the first frame of the drive: no state is carried into it.
 *%
 first_frame(T) :- now(T), not step(_, T).
-
-%*! was(W,F,V,T)
-Fluent F had value V in view W at the frame before T.
-*%
-was(W, F, V, T) :- step(P, T), holds_at(W, F, V, P).
 
 % An event at T changes F.
 changed(W, F, T) :- occurs_at(W, E, T), initiates(W, E, F, _).

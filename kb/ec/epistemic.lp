@@ -5,7 +5,7 @@
 % and change only through the driver's own sensing.
 %
 % Input : fixation/4, sensed/6, clock/2, audio/2, automation_state/2,
-%         takeover_request/2, holds_at/4 (carried), step/2, now/1.
+%         takeover_request/2, was/4 (carried), step/2, now/1.
 % Output: sense/2, forgets/2, retained/2, obs/4 for the driver view, the
 %         events sense(E), forget(E), out_of_scope(E) and the fluents known(E),
 %         perceived(E), last_sensed(E) of the driver view. (A forgotten entity

@@ -4,14 +4,15 @@
 %
 % Input : holds_at/4 (the current task), lane_of/4, at/7, adjacent/2,
 %         free/4, free_from/4, free_to/4 (domain/free_space.lp), dimension/3, ego/1.
-% Output: candidate/3, possible/3, keep_speed/3, and the difference-logic variables
+% Output: reach/4, candidate/3, possible/3, keep_speed/3, and the difference-logic variables
 %         target(W,C) (the ego's centre station at the horizon, cm) for every
 %         possible lane change C.
 %
 % change_lane(ego,L1,L2,Loc) is a candidate when the current task of the view
 % calls for a lane change (building situation awareness after a take-over
 % request, or changing lanes after taking over), L2 is adjacent to the ego's
-% lane L1 and Loc is a free location on L2. It is possible when the ego can be
+% lane L1 and Loc is a free location on L2 not plainly out of reach. It is
+% possible when the ego can be
 % in that location at the horizon: the system of difference constraints
 %    target - pos(lag) >= half lengths + standstill + lag speed x headway
 %    pos(lead) - target >= half lengths + standstill + ego speed x headway
@@ -58,14 +59,30 @@ In view W the current task calls for a lane change.
 lane_change_task(W, T) :- holds_at(W, curr_task(change_lane), true, T).
 lane_change_task(W, T) :- holds_at(W, curr_task(build_sit_aware), true, T).
 
+% Projected centre stations at the horizon (constant velocity).
+projected(W, E, X + V * lc_horizon_ms / 1000, T) :- at(W, E, _, X, _, V, T), lane_change_task(W, T).
+
+%*! reach(W,Lo,Hi,T)
+The ego car's centre can be between Lo and Hi (cm) at the horizon, from braking to accelerating comfortably.
+*%
+reach(W, P - lc_max_decel * (lc_horizon_ms * lc_horizon_ms / 1000) / 2000,   % cm; kept inside 32 bits
+         P + lc_max_accel * (lc_horizon_ms * lc_horizon_ms / 1000) / 2000, T) :-
+    ego(Ego), projected(W, Ego, P, T).
+
+% A free location plainly out of reach is no candidate: the vehicle behind it
+% will be ahead of the reach, or the vehicle ahead of it behind the reach.
+lag_of(W, gap(A,B), A, T)   :- free(W, _, gap(A,B), T).
+lag_of(W, ahead(A), A, T)   :- free(W, _, ahead(A), T).
+lead_of(W, gap(A,B), B, T)  :- free(W, _, gap(A,B), T).
+lead_of(W, behind(B), B, T) :- free(W, _, behind(B), T).
+out_of_reach(W, Loc, T) :- reach(W, _, Hi, T), lag_of(W, Loc, A, T), projected(W, A, P, T), P > Hi.
+out_of_reach(W, Loc, T) :- reach(W, Lo, _, T), lead_of(W, Loc, B, T), projected(W, B, P, T), P < Lo.
+
 %*! candidate(W,C,T)
-C = change_lane(Ego,L1,L2,Loc) is a lane change to anticipate in view W.
+C = change_lane(Ego,L1,L2,Loc) is a lane change to anticipate in view W: the task calls for it, L2 is next to the ego lane and Loc a free location on it not plainly out of reach.
 *%
 candidate(W, change_lane(Ego,L1,L2,Loc), T) :- lane_change_task(W, T), ego(Ego),
-    lane_of(W, Ego, L1, T), adjacent(L1, L2), free(W, L2, Loc, T).
-
-% Projected centre stations at the horizon (constant velocity).
-projected(W, E, X + V * lc_horizon_ms / 1000, T) :- at(W, E, _, X, _, V, T).
+    lane_of(W, Ego, L1, T), adjacent(L1, L2), free(W, L2, Loc, T), not out_of_reach(W, Loc, T).
 
 % The vehicles that bound a candidate: lag (behind the location) and lead (ahead of it).
 lag(W, change_lane(E,L1,L2,gap(A,B)), A, T)  :- candidate(W, change_lane(E,L1,L2,gap(A,B)), T).
@@ -104,10 +121,8 @@ The possible lane change C can be done at constant speed: the ego car's target i
     dimension(A, LA, _), dimension(Ego, LE, _), at(W, A, _, _, _, VA, T),
     D = LA/2 + LE/2 + lc_standstill_cm + VA * lc_headway_ms / 1000.
 % Within the ego's reach over the horizon.
-&diff{ target(W,C) - pos(W,Ego) } <= R :- possible(W, C, T), ego(Ego),
-    R = lc_max_accel * (lc_horizon_ms * lc_horizon_ms / 1000) / 2000.  % cm; kept inside 32 bits
-&diff{ pos(W,Ego) - target(W,C) } <= R :- possible(W, C, T), ego(Ego),
-    R = lc_max_decel * (lc_horizon_ms * lc_horizon_ms / 1000) / 2000.
+&diff{ target(W,C) - pos(W,Ego) } <= Hi - P :- possible(W, C, T), ego(Ego), reach(W, _, Hi, T), projected(W, Ego, P, T).
+&diff{ pos(W,Ego) - target(W,C) } <= P - Lo :- possible(W, C, T), ego(Ego), reach(W, Lo, _, T), projected(W, Ego, P, T).
 % Before the end of the target lane.
 &diff{ target(W,change_lane(Ego,L1,L2,Loc)) - 0 } <= S :- possible(W, change_lane(Ego,L1,L2,Loc), T),
     usable_to(L2, End), dimension(Ego, LE, _), S = End - LE/2 - lc_standstill_cm.

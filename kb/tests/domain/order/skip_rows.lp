@@ -9,7 +9,7 @@ sensed("ego",-1,10000,-160,3000,1).
 sensed("a",-1,20000,-160,3000,1).
 sensed("b",-1,30000,-160,3000,1).
 sensed("c",-1,40000,-160,3000,1).
-holds_at(driver,known("b"),true,0). holds_at(driver,last_sensed("b"),500,0).
+was(driver,known("b"),true,1). was(driver,last_sensed("b"),500,1).
 predicted("b",-1,29000,-160,3000,1).
 fixation("c",90,100,1).
 row_first(-1,r("ego",sensed),1).

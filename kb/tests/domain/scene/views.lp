@@ -9,7 +9,7 @@ sensed("a",-1,12000,-160,3000,1).
 sensed("b",-1,20000,-160,3000,1).
 sensed("c",-2,30000,-480,3000,1).
 % b is in memory (known at frame 0), predicted at 19500 on lane -1; a is fixated now; c is not known.
-holds_at(driver,known("b"),true,0). holds_at(driver,last_sensed("b"),500,0).
+was(driver,known("b"),true,1). was(driver,last_sensed("b"),500,1).
 predicted("b",-1,19500,-160,3000,1).
 fixation("a",90,120,1). fixation("c",30,100,1).
 row_first(-2,r("ego",sensed),1). row_next(-2,r("ego",sensed),r("c",sensed),1).

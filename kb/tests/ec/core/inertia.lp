@@ -3,10 +3,10 @@
 % terminated at the same step (initiation wins); two events at once; a
 % functional fluent takes a new value and loses the old one; r is released.
 now(1). step(0,1). clock(1,1000).
-holds_at(world,f,true,0).
-holds_at(world,g,true,0).
-holds_at(world,speed_class,slow,0).
-holds_at(world,r,true,0).
+was(world,f,true,1).
+was(world,g,true,1).
+was(world,speed_class,slow,1).
+was(world,r,true,1).
 occurs_at(world,e1,1). occurs_at(world,e2,1). occurs_at(world,e3,1).
 terminates(world,e1,g).
 initiates(world,e2,h,true).

@@ -6,9 +6,9 @@ lane(-1).
 ego("ego"). dimension("ego",480,190). dimension("a",450,180).
 sensed("ego",-1,10000,-160,3000,1).
 sensed("a",-1,20000,-160,3000,1).
-holds_at(driver,known("a"),true,0). holds_at(driver,perceived("a"),true,0).
-holds_at(driver,last_sensed("a"),500,0). holds_at(driver,on_lane("a",-1),true,0).
-holds_at(driver,perceived("gone"),true,0).
+was(driver,known("a"),true,1). was(driver,perceived("a"),true,1).
+was(driver,last_sensed("a"),500,1). was(driver,on_lane("a",-1),true,1).
+was(driver,perceived("gone"),true,1).
 predicted("a",-1,19900,-160,3000,1).
 row_first(-1,r("ego",sensed),1). row_next(-1,r("ego",sensed),r("a",predicted),1). row_next(-1,r("a",predicted),r("a",sensed),1).
 % must: occurs_at(driver,forget("a"),1)

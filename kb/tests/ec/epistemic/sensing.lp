@@ -9,8 +9,8 @@ sensed("b",-1,20000,-160,3000,1).
 sensed("c",-2,30000,-480,3000,1).
 fixation("a",90,150,1).
 fixation("b",40,300,1).
-holds_at(driver,known("c"),true,0). holds_at(driver,perceived("c"),true,0).
-holds_at(driver,last_sensed("c"),1000,0). holds_at(driver,on_lane("c",-2),true,0).
+was(driver,known("c"),true,1). was(driver,perceived("c"),true,1).
+was(driver,last_sensed("c"),1000,1). was(driver,on_lane("c",-2),true,1).
 predicted("c",-2,29900,-480,3000,1).
 row_first(-2,r("ego",sensed),1). row_next(-2,r("ego",sensed),r("c",predicted),1). row_next(-2,r("c",predicted),r("c",sensed),1).
 row_first(-1,r("a",sensed),1). row_next(-1,r("a",sensed),r("b",sensed),1).

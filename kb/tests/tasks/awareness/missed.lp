@@ -5,9 +5,9 @@ now(1). step(0,1). clock(1,1000).
 lane(-1). lane(-2).
 ego("ego"). dimension("ego",480,190).
 automation_state(true,1). takeover_request(true,1). audio(false,1).
-holds_at(W,automation,true,0) :- view(W).
-holds_at(world,takeover_request,true,0). holds_at(world,curr_task(build_sit_aware),true,0).
-holds_at(driver,takeover_request,false,0).
+was(W,automation,true,1) :- view(W).
+was(world,takeover_request,true,1). was(world,curr_task(build_sit_aware),true,1).
+was(driver,takeover_request,false,1).
 sensed("ego",-2,10000,-480,2500,1).
 row_first(-2,r("ego",sensed),1).
 % must: possible(world,change_lane("ego",-2,-1,empty(-1)),1)

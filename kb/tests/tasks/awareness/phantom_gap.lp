@@ -6,13 +6,13 @@ now(1). step(0,1). clock(1,1000).
 lane(-1). lane(-2). lane(-3).
 ego("ego"). dimension("ego",480,190). dimension("a",450,180). dimension("b",450,180). dimension("c",450,180).
 automation_state(false,1). takeover_request(true,1). audio(false,1).
-holds_at(W,automation,false,0) :- view(W).
-holds_at(W,takeover_request,true,0) :- view(W).
-holds_at(W,curr_task(change_lane),true,0) :- view(W).
+was(W,automation,false,1) :- view(W).
+was(W,takeover_request,true,1) :- view(W).
+was(W,curr_task(change_lane),true,1) :- view(W).
 sensed("ego",-2,10000,-480,2500,1).
 sensed("a",-1,4000,-160,2500,1). sensed("c",-1,10000,-160,2500,1). sensed("b",-1,18000,-160,2500,1).
-holds_at(driver,known("a"),true,0). holds_at(driver,perceived("a"),true,0). holds_at(driver,last_sensed("a"),500,0).
-holds_at(driver,known("b"),true,0). holds_at(driver,perceived("b"),true,0). holds_at(driver,last_sensed("b"),500,0).
+was(driver,known("a"),true,1). was(driver,perceived("a"),true,1). was(driver,last_sensed("a"),500,1).
+was(driver,known("b"),true,1). was(driver,perceived("b"),true,1). was(driver,last_sensed("b"),500,1).
 predicted("a",-1,4000,-160,2500,1). predicted("b",-1,18000,-160,2500,1).
 row_first(-1,r("a",sensed),1). row_next(-1,r("a",sensed),r("a",predicted),1). row_next(-1,r("a",predicted),r("c",sensed),1).
 row_next(-1,r("c",sensed),r("b",sensed),1). row_next(-1,r("b",sensed),r("b",predicted),1).

@@ -9,16 +9,16 @@ lane(-1). lane(-2). lane(-3).
 ego("ego"). dimension("ego",480,190).
 dimension("u",450,180). dimension("f",450,180). dimension("w",450,180). dimension("p",450,180). dimension("far",450,180).
 automation_state(false,1). takeover_request(true,1). audio(false,1).
-holds_at(world,automation,false,0). holds_at(world,takeover_request,true,0). holds_at(world,curr_task(change_lane),true,0).
+was(world,automation,false,1). was(world,takeover_request,true,1). was(world,curr_task(change_lane),true,1).
 sensed("ego",-2,10000,-480,2500,1).
 sensed("u",-1,12000,-160,2500,1).
 sensed("p",-1,20000,-160,2500,1).
 sensed("far",-1,35000,-160,2500,1).
 sensed("f",-2,15000,-480,2500,1).
 sensed("w",-3,8000,-800,2500,1).
-holds_at(driver,perceived("f"),true,0).
-holds_at(driver,known("w"),true,0). holds_at(driver,perceived("w"),true,0). holds_at(driver,last_sensed("w"),500,0).
-holds_at(driver,known("p"),true,0). holds_at(driver,perceived("p"),true,0). holds_at(driver,last_sensed("p"),500,0).
+was(driver,perceived("f"),true,1).
+was(driver,known("w"),true,1). was(driver,perceived("w"),true,1). was(driver,last_sensed("w"),500,1).
+was(driver,known("p"),true,1). was(driver,perceived("p"),true,1). was(driver,last_sensed("p"),500,1).
 predicted("w",-1,8000,-160,2500,1).
 predicted("p",-1,14000,-160,2500,1).
 row_first(-1,r("w",predicted),1). row_next(-1,r("w",predicted),r("u",sensed),1). row_next(-1,r("u",sensed),r("p",predicted),1).

@@ -3,13 +3,15 @@ now(1). step(0,1). clock(1,1000).
 lane(-1). lane(-2). lane(-3).
 ego("ego"). dimension("ego",480,190). dimension("a",450,180). dimension("b",450,180).
 automation_state(false,1). takeover_request(true,1). audio(false,1).
-holds_at(world,automation,false,0). holds_at(world,takeover_request,true,0). holds_at(world,curr_task(change_lane),true,0).
-holds_at(world,on_lane("ego",-3),true,0).
+was(world,automation,false,1). was(world,takeover_request,true,1). was(world,curr_task(change_lane),true,1).
+was(world,on_lane("ego",-3),true,1).
 sensed("ego",-3,10000,-800,2500,1).
 row_first(-3,r("ego",sensed),1).
 sensed("a",-2,6000,-480,2500,1). sensed("b",-2,12329,-480,2500,1).
 row_first(-2,r("a",sensed),1). row_next(-2,r("a",sensed),r("b",sensed),1).
 % must: candidate(world,change_lane("ego",-3,-2,gap("a","b")),1)
-% must: candidate(world,change_lane("ego",-3,-2,behind("a")),1)
+% must: out_of_reach(world,behind("a"),1)
+% must: reach(world,16150,18400,1)
+% must_not: candidate(world,change_lane("ego",-3,-2,behind("a")),1)
 % must_not: possible(world,change_lane("ego",-3,-2,behind("a")),1)
 % must_not: possible(world,change_lane("ego",-3,-2,gap("a","b")),1)

@@ -3,7 +3,7 @@ now(1). step(0,1). clock(1,1000).
 lane(-2). lane(-3).
 ego("ego"). dimension("ego",480,190).
 automation_state(true,1). takeover_request(false,1). audio(false,1).
-holds_at(world,automation,true,0). holds_at(world,takeover_request,false,0).
+was(world,automation,true,1). was(world,takeover_request,false,1).
 sensed("ego",-3,10000,-800,2500,1).
 row_first(-3,r("ego",sensed),1).
 % must: free(world,-2,empty(-2),1)

@@ -8,8 +8,8 @@ sensed("b",-2,15000,-480,3000,3).
 sensed("c",-3,15000,-800,3000,3).
 row_first(-2,r("a",sensed),3). row_next(-2,r("a",sensed),r("ego",sensed),3). row_next(-2,r("ego",sensed),r("b",sensed),3).
 row_first(-3,r("c",sensed),3).
-holds_at(world,on_lane("ego",-3),true,2). holds_at(world,on_lane("a",-2),true,2). holds_at(world,on_lane("b",-2),true,2).
-holds_at(world,on_lane("d",-2),true,2). holds_at(world,curr_task(change_lane),true,2).
+was(world,on_lane("ego",-3),true,3). was(world,on_lane("a",-2),true,3). was(world,on_lane("b",-2),true,3).
+was(world,on_lane("d",-2),true,3). was(world,curr_task(change_lane),true,3).
 % must: occurs_at(world,change_lane("ego",-3,-2,gap("a","b")),3)
 % must: holds_at(world,on_lane("ego",-2),true,3)
 % must: occurs_at(world,appear("c"),3)

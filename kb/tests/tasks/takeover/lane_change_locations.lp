@@ -11,9 +11,9 @@ row_first(-4,r("ego",sensed),3).
 row_first(-1,r("p",sensed),3). row_next(-1,r("p",sensed),r("q",sensed),3).
 row_first(-2,r("r",sensed),3). row_next(-2,r("r",sensed),r("s",sensed),3).
 row_first(-3,r("u",sensed),3).
-holds_at(world,on_lane("p",-2),true,2). holds_at(world,on_lane("q",-1),true,2).
-holds_at(world,on_lane("r",-2),true,2). holds_at(world,on_lane("s",-1),true,2).
-holds_at(world,on_lane("u",-2),true,2). holds_at(world,on_lane("ego",-4),true,2).
+was(world,on_lane("p",-2),true,3). was(world,on_lane("q",-1),true,3).
+was(world,on_lane("r",-2),true,3). was(world,on_lane("s",-1),true,3).
+was(world,on_lane("u",-2),true,3). was(world,on_lane("ego",-4),true,3).
 % must: occurs_at(world,change_lane("p",-2,-1,behind("q")),3)
 % must: occurs_at(world,change_lane("s",-1,-2,ahead("r")),3)
 % must: occurs_at(world,change_lane("u",-2,-3,empty(-3)),3)

@@ -6,9 +6,9 @@ sensed("ego",-2,10000,-480,3000,4).
 sensed("v",-2,20300,-480,3000,4).
 predicted("v",-1,20300,-160,3000,4).
 fixation("v",95,80,4).
-holds_at(world,on_lane("v",-2),true,3). holds_at(world,on_lane("ego",-2),true,3).
-holds_at(driver,on_lane("v",-1),true,3). holds_at(driver,on_lane("ego",-2),true,3).
-holds_at(driver,known("v"),true,3). holds_at(driver,perceived("v"),true,3). holds_at(driver,last_sensed("v"),1000,3).
+was(world,on_lane("v",-2),true,4). was(world,on_lane("ego",-2),true,4).
+was(driver,on_lane("v",-1),true,4). was(driver,on_lane("ego",-2),true,4).
+was(driver,known("v"),true,4). was(driver,perceived("v"),true,4). was(driver,last_sensed("v"),1000,4).
 row_first(-2,r("ego",sensed),4). row_next(-2,r("ego",sensed),r("v",sensed),4).
 row_first(-1,r("v",predicted),4).
 % must: occurs_at(driver,sense("v"),4)

@@ -7,9 +7,9 @@ ego("ego"). dimension("ego",480,190). dimension("v",450,180).
 sensed("ego",-2,10000,-480,3000,3).
 sensed("v",-2,20000,-480,3000,3).
 predicted("v",-1,20000,-160,3000,3).
-holds_at(world,on_lane("v",-1),true,2). holds_at(world,on_lane("ego",-2),true,2).
-holds_at(driver,on_lane("v",-1),true,2). holds_at(driver,on_lane("ego",-2),true,2).
-holds_at(driver,known("v"),true,2). holds_at(driver,perceived("v"),true,2). holds_at(driver,last_sensed("v"),1000,2).
+was(world,on_lane("v",-1),true,3). was(world,on_lane("ego",-2),true,3).
+was(driver,on_lane("v",-1),true,3). was(driver,on_lane("ego",-2),true,3).
+was(driver,known("v"),true,3). was(driver,perceived("v"),true,3). was(driver,last_sensed("v"),1000,3).
 row_first(-2,r("ego",sensed),3). row_next(-2,r("ego",sensed),r("v",sensed),3).
 row_first(-1,r("v",predicted),3).
 % must: occurs_at(world,change_lane("v",-1,-2,ahead("ego")),3)
