@@ -43,6 +43,8 @@ def test_missing_field(frame):
     (lambda f: f["vehicles"][1].update(ID="ego"), "vehicles[1].ID"),
     (lambda f: f["automation"].update(ego_automation_state="yes"), "automation.ego_automation_state"),
     (lambda f: f.update(vehicles={}), "vehicles"),
+    (lambda f: f["vehicles"][0].update(ID="v\x00"), "vehicles[0].ID"),
+    (lambda f: f["automation"].update(takeover_reason="x\x00y"), "automation.takeover_reason"),
 ])
 def test_bad_fields(frame, mutate, field):
     mutate(frame)

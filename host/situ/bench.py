@@ -32,8 +32,11 @@ LANES = (-1, -2, -3)
 LANE_Y = {-1: -1.6, -2: -4.8, -3: -8.0}
 
 
-def scene_records(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0) -> list[dict]:
-    """A road record and `frames` frames: N vehicles spread over 3 lanes around the ego car."""
+def scene_stream(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0, renew_every: int = 0):
+    """A road record, then `frames` frames: N vehicles spread over 3 lanes around the ego car.
+
+    With renew_every > 0, one vehicle is replaced by a new one (a new id) every that many frames,
+    as on a long drive where traffic comes and goes."""
     rng = random.Random(seed)
     per_lane = max(1, vehicles // 3)
     spacing = 30.0
@@ -44,11 +47,18 @@ def scene_records(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0)
         x0 = 500.0 + (slot - per_lane / 2) * spacing + rng.uniform(-5, 5)
         traffic.append({"id": f"v{k}", "lane": lane, "x0": x0, "speed": rng.uniform(24.0, 27.0),
                         "type": "truck" if rng.random() < 0.15 else "car"})
-    records = [{"road": {"lanes": list(LANES), "lane_ends": [{"lane": -3, "x": 5000.0}]}}]
+    yield {"road": {"lanes": list(LANES), "lane_ends": [{"lane": -3, "x": 5000.0}]}}
     look = None
+    fresh = vehicles
     for f in range(frames):
         t = round(f / rate, 4)
         ego_x = 500.0 + 25.0 * t
+        if renew_every and f and f % renew_every == 0 and traffic:
+            k = rng.randrange(len(traffic))
+            old = traffic[k]
+            traffic[k] = {**old, "id": f"v{fresh}", "x0": ego_x + rng.uniform(-100, 100) - 25.0 * t,
+                          "speed": 25.0}
+            fresh += 1
         if f % 6 == 0:   # a new glance every 0.3 s, at one of the 8 nearest vehicles
             near = sorted(traffic, key=lambda v: abs(v["x0"] + v["speed"] * t - ego_x))[:8]
             look = rng.choice(near)["id"] if near else None
@@ -62,7 +72,7 @@ def scene_records(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0)
                        "fixation_probability": 0.9 if v["id"] == look else 0.05,
                        "fixation_time": 200 if v["id"] == look else 0})
         tor = f >= 10
-        records.append({
+        yield {
             "t": t,
             "ego": {"ID": "ego", "type": "car", "position": [ego_x, LANE_Y[-2], 0.0], "orientation": [0.0, 0.0, 0.0],
                     "velocities": [25.0, 0.0, 0.0], "indicator_left": False, "indicator_right": False,
@@ -72,8 +82,51 @@ def scene_records(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0)
                            "ego_automation_state": f < frames // 2},
             "vehicles": vs,
             "audio_signal": 10 <= f < 40,
-        })
-    return records
+        }
+
+
+def scene_records(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0) -> list[dict]:
+    return list(scene_stream(vehicles, frames, seed, rate))
+
+
+def rss_mb() -> float:
+    """The resident set size now (Linux), in MB."""
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
+
+
+def _proc_rss_mb(pid: int | str = "self") -> float:
+    with open(f"/proc/{pid}/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
+
+
+def soak(frames: int = 100_000, vehicles: int = 20, seed: int = 1, recycle_every: int = 1000, report=None) -> dict:
+    """Assess `frames` frames of a long drive (traffic renewed every 2 s) and watch the memory:
+    the resident set of this process plus the assessor's child process (isolated.py)."""
+    from .isolated import IsolatedAssessor
+
+    assessor = IsolatedAssessor(source="soak", recycle_every=recycle_every)
+    rss: dict[int, float] = {}
+    peak = 0.0
+    t0 = time.perf_counter()
+    checkpoints = {1_000} | {frames * k // 10 for k in range(1, 11)}
+    n = 0
+    try:
+        for record in scene_stream(vehicles, frames, seed, renew_every=40):
+            if assessor.feed(record) is None:
+                continue
+            n += 1
+            if n % 100 == 0 or n in checkpoints:
+                peak = max(peak, _proc_rss_mb() + _proc_rss_mb(assessor._process.pid))
+            if n in checkpoints:
+                rss[n] = peak
+                if report:
+                    report(f"soak: {n:7d} frames  peak RSS {peak:7.1f} MB (this process and the assessor's)  "
+                           f"{n / (time.perf_counter() - t0):6.1f} frames/s")
+    finally:
+        assessor.close()
+    base = rss.get(1_000, rss[min(rss)])
+    return {"frames": n, "rss_mb": rss, "growth": rss[n] / base - 1.0, "seconds": time.perf_counter() - t0}
 
 
 def _frames(records: list[dict]):

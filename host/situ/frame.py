@@ -25,6 +25,9 @@ class FrameError(ValueError):
         where = f"frame {frame}" if frame is not None else "road"
         super().__init__(f"{source}: {where}: field '{field}': {problem}")
 
+    def __reduce__(self):   # picklable, for the isolated assessor's child process
+        return (FrameError, (self.source, self.frame, self.field, self.problem))
+
 
 @dataclass(frozen=True, slots=True)
 class LaneEnd:
@@ -154,6 +157,8 @@ class _Checker:
             self.fail(field, f"expected a string, got {_kind(value)}")
         if value == "":
             self.fail(field, "must not be empty")
+        if "\x00" in value:   # clingo strings end at NUL: "a\x00b" would become "a"
+            self.fail(field, "must not contain NUL characters")
         return value
 
     def vector(self, value: Any, field: str, *, positive: bool = False) -> tuple[float, float, float]:

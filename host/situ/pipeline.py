@@ -116,6 +116,31 @@ class Assessor:
             self.memory.believe_lane(eid, lane)
         self.memory.retain(known)
 
+    # -- state between processes (see isolated.py) --------------------------
+
+    def snapshot(self) -> dict:
+        """The state carried between frames, as plain data (no clingo symbols)."""
+        m = self.memory
+        return {
+            "road": self.road, "carried": [symbol_tree(s) for s in self.carried],
+            "previous_frame": self.previous_frame, "previous_t": self.previous_t,
+            "frames_seen": self.frames_seen, "last": self.last,
+            "memory": (list(m.ids), [vars(x).copy() for x in m.meta], m.state.copy(), m.cov.copy(), m.time),
+            "perception": (dict(self.perception._dwell), self.perception._last_t),
+        }
+
+    def restore(self, state: dict) -> None:
+        from .memory import _Meta
+        self.road = state["road"]
+        self.carried = [symbol_from_tree(t) for t in state["carried"]]
+        self.previous_frame, self.previous_t = state["previous_frame"], state["previous_t"]
+        self.frames_seen, self.last = state["frames_seen"], state["last"]
+        ids, meta, st, cov, t = state["memory"]
+        m = self.memory
+        m.ids, m.meta, m.state, m.cov, m.time = ids, [_Meta(**x) for x in meta], st, cov, t
+        m.index = {e: i for i, e in enumerate(ids)}
+        self.perception._dwell, self.perception._last_t = state["perception"]
+
     def _late(self, frame: Frame) -> Assessment:
         """The solve missed its deadline: carry the previous assessment, marked stale."""
         self.previous_t = frame.t
@@ -127,11 +152,44 @@ class Assessor:
         return stale
 
 
+def symbol_tree(symbol: clingo.Symbol):
+    """A clingo symbol as nested plain data (to carry it to another process)."""
+    kind = symbol.type
+    if kind == clingo.SymbolType.Number:
+        return symbol.number
+    if kind == clingo.SymbolType.String:
+        return ("s", symbol.string)
+    return ("f", symbol.name, tuple(symbol_tree(a) for a in symbol.arguments))
+
+
+def symbol_from_tree(tree) -> clingo.Symbol:
+    if isinstance(tree, int):
+        return clingo.Number(tree)
+    if tree[0] == "s":
+        return clingo.String(tree[1])
+    return clingo.Function(tree[1], [symbol_from_tree(a) for a in tree[2]])
+
+
 def assess_records(records: Iterable[dict], *, source: str = "<input>", config: Config | None = None,
-                   skip_bad: bool = False, on_skip=None) -> Iterator[Assessment]:
-    """Assess a stream of records. With skip_bad, bad frames are reported to on_skip(error) and skipped."""
-    assessor = Assessor(config=config, source=source)
-    records = iter(records)
+                   skip_bad: bool = False, on_skip=None, recycle_every: int | None = None) -> Iterator[Assessment]:
+    """Assess a stream of records. With skip_bad, bad frames are reported to on_skip(error) and skipped.
+
+    With recycle_every, the assessor runs in a child process that is replaced (its state handed
+    over) every that many frames: clingo never frees a symbol, so a long run in one process grows
+    by the symbols of every frame (see isolated.py)."""
+    if recycle_every:
+        from .isolated import IsolatedAssessor
+        assessor = IsolatedAssessor(config=config, source=source, recycle_every=recycle_every)
+    else:
+        assessor = Assessor(config=config, source=source)
+    try:
+        yield from _assess(assessor, iter(records), skip_bad, on_skip)
+    finally:
+        if recycle_every:
+            assessor.close()
+
+
+def _assess(assessor, records, skip_bad, on_skip):
     while True:
         try:
             record = next(records)

@@ -79,6 +79,8 @@ class Reasoner:
             result = ctl.solve(on_model=on_model)
         else:
             remaining = budget_s - (time.perf_counter() - t0)
+            if remaining <= 0:      # grounding alone used up the budget
+                raise Late()
             with ctl.solve(on_model=on_model, async_=True) as handle:
                 if not handle.wait(max(0.0, remaining)):
                     handle.cancel()

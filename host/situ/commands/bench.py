@@ -15,11 +15,25 @@ def register(sub) -> None:
     p.add_argument("--no-baseline", action="store_true", help="skip the straightforward baseline")
     p.add_argument("--no-cli", action="store_true", help="skip the clingo command-line floor")
     p.add_argument("--json", help="also write the figures as JSON to this file")
+    p.add_argument("--soak", type=int, metavar="FRAMES",
+                   help="instead: a long run of FRAMES frames (e.g. 100000); prints the RSS at 1,000 frames and after")
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
-    from ..bench import bench, summary
+    from ..bench import bench, soak, summary
+
+    if args.soak:
+        result = soak(args.soak, vehicles=args.vehicles[0] if len(args.vehicles) == 1 else 20, seed=args.seed,
+                      report=lambda line: print(line, file=sys.stderr, flush=True))
+        first = result["rss_mb"].get(1000)
+        print(f"soak: {result['frames']} frames in {result['seconds']:.0f} s; peak RSS at the end "
+              f"{result['rss_mb'][result['frames']]:.1f} MB vs {first:.1f} MB after 1,000 frames: "
+              f"{100 * result['growth']:+.1f}% (target within 10%)")
+        if args.json:
+            with open(args.json, "w", encoding="utf-8") as f:
+                json.dump(result, f, indent=2)
+        return 0
 
     print(f"situ bench: {platform.processor() or platform.machine()}, Python {platform.python_version()}, "
           f"one process (one core), {args.frames} frames per size", file=sys.stderr)

@@ -18,6 +18,9 @@ def register(sub) -> None:
                    help="override a KB #const, e.g. -c fixation_threshold=70 (repeatable)")
     p.add_argument("--out-bag", help="also write the assessments as a ROS bag (.bag: ROS 1; a directory or .mcap: ROS 2)")
     p.add_argument("--mcap", help="also write a Foxglove MCAP replay (scene boxes and the assessment)")
+    p.add_argument("--recycle-every", type=int, default=1000, metavar="FRAMES",
+                   help="assess in a child process replaced every FRAMES frames, so memory stays flat on "
+                        "long recordings (clingo never frees a symbol); 0: in this process")
     p.set_defaults(func=run)
 
 
@@ -56,7 +59,8 @@ def run(args) -> int:
     status = 0
     try:
         for assessment in assess_records(read_records(args.recording), source=args.recording, config=config,
-                                         skip_bad=args.skip_bad, on_skip=on_skip):
+                                         skip_bad=args.skip_bad, on_skip=on_skip,
+                                         recycle_every=args.recycle_every or None):
             out.write(assessment.to_json() + "\n")
             out.flush()   # a later bad frame loses nothing already computed
             for sink in sinks:

@@ -1,0 +1,109 @@
+"""An Assessor in a child process that is replaced every N frames.
+
+clingo interns every symbol it ever creates in a global table and never frees
+it (about 80 bytes each). Every frame brings new symbols (positions, frame
+numbers), so one process assessing a long drive grows without bound: about
+0.1 MB per frame at 20 vehicles. IsolatedAssessor keeps clingo out of the
+calling process: a child process assesses the frames, and every
+`recycle_every` frames its state (the carried fluents, the Kalman memory, the
+perception's dwell times; plain data, see Assessor.snapshot) is handed to a
+fresh child and the old one exits, taking its symbols with it.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import traceback
+
+from .config import Config
+from .frame import FrameError
+
+
+def _serve(conn, config: Config, source: str, state) -> None:
+    from .pipeline import Assessor
+
+    assessor = Assessor(config=config, source=source)
+    if state is not None:
+        assessor.restore(state)
+    while True:
+        try:
+            kind, payload = conn.recv()
+        except (EOFError, KeyboardInterrupt):   # the parent went away
+            return
+        if kind == "feed":
+            try:
+                conn.send(("ok", assessor.feed(payload)))
+            except FrameError as err:
+                conn.send(("frame_error", err))
+            except Exception:  # reported in the parent with the child's traceback
+                conn.send(("error", traceback.format_exc()))
+        elif kind == "config":
+            assessor.config = payload
+            conn.send(("ok", None))
+        elif kind == "snapshot":
+            conn.send(("ok", assessor.snapshot()))
+        else:
+            conn.close()
+            return
+
+
+class IsolatedAssessor:
+    """Like Assessor.feed, with the work done in a child process recycled every `recycle_every` frames."""
+
+    def __init__(self, config: Config | None = None, source: str = "<input>", recycle_every: int = 5000):
+        self.config = config or Config()
+        self.source = source
+        self.recycle_every = recycle_every
+        self._context = mp.get_context("spawn")
+        self._since = 0
+        self._start(None)
+
+    def _start(self, state) -> None:
+        self._conn, child = self._context.Pipe()
+        self._process = self._context.Process(target=_serve, args=(child, self.config, self.source, state),
+                                              daemon=True)
+        self._process.start()
+        child.close()
+
+    def _call(self, kind, payload=None):
+        self._conn.send((kind, payload))
+        status, value = self._conn.recv()
+        if status == "frame_error":
+            raise value
+        if status == "error":
+            raise RuntimeError(f"the assessor process failed:\n{value}")
+        return value
+
+    def feed(self, record: dict):
+        if self._since >= self.recycle_every:
+            self.recycle()
+        result = self._call("feed", record)
+        if result is not None:
+            self._since += 1
+        return result
+
+    def recycle(self) -> None:
+        """Hand the state to a fresh child process and let the old one go."""
+        state = self._call("snapshot")
+        self._stop()
+        self._start(state)
+        self._since = 0
+
+    def _stop(self) -> None:
+        try:
+            self._conn.send(("stop", None))
+        except (BrokenPipeError, OSError):
+            pass
+        self._process.join(timeout=5)
+        if self._process.is_alive():
+            self._process.kill()
+        self._conn.close()
+
+    def close(self) -> None:
+        self._stop()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
