@@ -126,8 +126,8 @@ PROFILES: dict[str, Profile] = {
         dwell_ms=_DWELL_ATTENTIVE,
         orienting_latency=0.5,
         reaction_median=3.0,
-        left_check_delay=5.5,
-        lane_change_max_delay=3.5,
+        left_check_delay=4.0,
+        lane_change_max_delay=5.0,
     ),
 }
 

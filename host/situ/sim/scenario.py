@@ -140,6 +140,7 @@ class RoadLayout:
 
     lane_ids: dict[str, int] = field(default_factory=dict)  # SUMO lane id -> OpenDRIVE id
     lane_speed: dict[str, float] = field(default_factory=dict)  # SUMO lane id -> limit in m/s
+    edge_lanes: dict[str, frozenset] = field(default_factory=dict)  # SUMO lane id -> ids of its edge
     lanes: list[int] = field(default_factory=list)  # OpenDRIVE ids, -1 first
     lane_ends: list[dict] = field(default_factory=list)  # [{"lane": -3, "x": station}]
     lane_width: float = 3.2
@@ -158,7 +159,9 @@ class RoadLayout:
                 internal.extend(lanes)
                 continue
             n = len(lanes)
+            siblings = frozenset(-(n - lane.getIndex()) for lane in lanes)
             for lane in lanes:
+                layout.edge_lanes[lane.getID()] = siblings
                 shape = lane.getShape()
                 if any(abs(p[1] - shape[0][1]) > 1e-6 for p in shape):
                     raise ValueError(f"lane {lane.getID()} is not straight along x: the adapter needs a straight road")
@@ -171,6 +174,7 @@ class RoadLayout:
             if target in layout.lane_ids:
                 layout.lane_ids[lane.getID()] = layout.lane_ids[target]
                 layout.lane_speed[lane.getID()] = lane.getSpeed()
+                layout.edge_lanes[lane.getID()] = layout.edge_lanes[target]
         layout.lanes = sorted(set(layout.lane_ids.values()), reverse=True)
         layout.lane_width = widths.pop() if len(widths) == 1 else 3.2
         # A lane ends where a normal lane has no successor although its edge continues.
@@ -183,6 +187,21 @@ class RoadLayout:
                     layout.lane_ends.append({"lane": layout.lane_ids[lane.getID()], "x": x_end})
         layout.lane_ends.sort(key=lambda e: (e["lane"], e["x"]))
         return layout
+
+    def lane_at(self, sumo_lane: str, y: float) -> int | None:
+        """The OpenDRIVE lane of a vehicle on SUMO lane `sumo_lane` whose centre is at lateral offset y.
+
+        SUMO switches a vehicle's lane during a lane change when its front crosses the lane border;
+        the record gives the lane that holds the vehicle centre, so that ``lane`` and ``y`` agree. It
+        is SUMO's lane unless the centre lies on a neighbouring lane of the same edge.
+        """
+        lane = self.lane_ids.get(sumo_lane)
+        if lane is None:
+            return None
+        band = -(int(-y // self.lane_width) + 1)  # -1 for 0 > y >= -w, -2 below, ...
+        if band != lane and abs(band - lane) == 1 and band in self.edge_lanes.get(sumo_lane, ()):
+            return band
+        return lane
 
     def road_record(self) -> dict:
         """The optional first line of a scenario (CONTRACT.md)."""

@@ -9,13 +9,18 @@ recorded step. Each frame is a dict exactly like one JSON line of CONTRACT.md:
   leftmost). SUMO reports the front bumper and a compass angle (0 = north, clockwise), so the
   centre is the front bumper minus half the length along the heading;
 - SUMO lane index i of n maps to the OpenDRIVE id -(n - i); a vehicle on a junction-internal lane
-  gets the lane it is entering (`situ.sim.scenario.RoadLayout`);
+  gets the lane it is entering (`situ.sim.scenario.RoadLayout`). During a lane change SUMO moves a
+  vehicle to the new lane when its front crosses the border; the record lists the lane that holds
+  the vehicle centre, so ``lane`` and ``y`` agree (at most a few tenths of a second apart);
 - vehicles farther than ``sensor_range`` from the ego centre are not listed.
 
 The ego car drives in automation (SUMO drives it and lane changes are switched off) until its time
-to the ODD boundary (the closure of its lane, ``distance to the lane end / speed``) falls under
-``tor_budget``: then the take-over request starts (reason ``construction_site``, a criticality
-level from the remaining time), with the chime (``audio_signal``) for ``audio_duration`` seconds.
+to the ODD boundary falls under ``tor_budget``: then the take-over request starts (reason
+``construction_site``, criticality 1 above 8 s, 2 above 4 s, else 3; 0 without a request), with the
+chime (``audio_signal``) for ``audio_duration`` seconds. ``time_until_odd_boundary`` is the
+distance from the ego's front bumper to the end of its lane (the closure, where the construction
+site begins) over its speed, on every lane, since the automation cannot drive through the site;
+0 once past it. The request ends when the driver takes over.
 The driver model (`situ.sim.gaze_model.DriverModel`) decides when the driver takes over
 (``ego_automation_state`` false) and when the lane change to the left starts; the lane change is
 then a TraCI ``changeLane`` request with a lane-change mode that respects the gaps of the other
@@ -43,6 +48,16 @@ TAKEOVER_REASON = "construction_site"
 # out only when it respects the speed and brake gaps of the others (speed adapted to find a gap).
 LC_MODE_AUTOMATION = 512
 LC_MODE_MANUAL = 512
+# Slow at the lane end, the driver squeezes in (zipper merge): the ego then accepts gaps of a third
+# of the safe gap (lcAssertive), since the followers slow down to let it in.
+SQUEEZE_SPEED = 8.0  # m/s
+SQUEEZE_ASSERTIVE = "3"
+# Standing at the lane end, the request is carried out whenever it causes no immediate collision.
+LC_MODE_STANDING = 256
+STANDING_SPEED = 0.5  # m/s
+# A vType <param key="situ.laneChangeMode" value="N"/> in the route file sets the lane-change mode
+# of its vehicles (e.g. 513: strategic changes only, no cooperative or speed-gain changes).
+LC_MODE_PARAM = "situ.laneChangeMode"
 _VCLASS_TYPE = {"passenger": "car", "delivery": "van", "truck": "truck", "trailer": "truck",
                 "bus": "bus", "coach": "bus", "motorcycle": "motorcycle"}
 
@@ -50,13 +65,30 @@ _running = False
 
 
 def _import_libsumo():
-    # libsumo prints a pyarrow version warning on standard output, which carries the assessments.
+    """Import libsumo without letting it print on standard output (which carries the assessments).
+
+    libsumo's import prints a note when the pyarrow in the environment differs from the Arrow
+    version it was built with; it uses its own bundled Arrow, so the note is dropped here. Anything
+    else it prints goes to standard error.
+    """
+    import io
     import os
 
     os.environ.setdefault("SUMO_HOME", sumo_home())
-    with contextlib.redirect_stdout(sys.stderr):
+    captured = io.StringIO()
+    with contextlib.redirect_stdout(captured):
         import libsumo
+    for line in captured.getvalue().splitlines():
+        if "pyarrow" not in line:
+            print(line, file=sys.stderr)
     return libsumo
+
+
+def centre_from_front(front_x: float, front_y: float, angle_deg: float, length: float):
+    """SUMO's front-bumper position and compass angle (0 = north, clockwise, degrees) to the
+    vehicle centre and the yaw (radians, counter-clockwise from +x) in road coordinates."""
+    yaw = math.radians(90.0 - angle_deg)
+    return front_x - 0.5 * length * math.cos(yaw), front_y - 0.5 * length * math.sin(yaw), yaw
 
 
 @dataclass
@@ -86,13 +118,18 @@ class SimulationLog:
     lane_change: float | None = None  # the ego's lane id changed
     lane_change_from: int | None = None
     lane_change_to: int | None = None
+    collisions: int = 0  # vehicles SUMO reported colliding (summed over steps)
     fixations: list = field(default_factory=list)
 
 
 class SumoSimulation:
+    """One run of the scenario: `records()` yields its records; `log` tells what happened."""
+
     def __init__(self, config: SimulationConfig | None = None, **overrides):
         self.config = config or SimulationConfig()
         for key, value in overrides.items():
+            if not hasattr(self.config, key):
+                raise TypeError(f"unknown simulation setting {key!r}")
             setattr(self.config, key, value)
         if self.config.step_length <= 0 or self.config.duration <= 0:
             raise ValueError("step length and duration must be positive")
@@ -101,8 +138,8 @@ class SumoSimulation:
         self.layout = RoadLayout.from_net(self.net_file)
         self.driver = DriverModel(self.config.profile, self.config.seed)
         ends = [e["x"] for e in self.layout.lane_ends]
+        # The ODD boundary: the automation cannot drive through the construction site.
         self.boundary_x = min(ends) if ends else math.inf
-        self.boundary_lanes = {e["lane"] for e in self.layout.lane_ends}
 
     # -- running ---------------------------------------------------------------------------
 
@@ -145,6 +182,7 @@ class SumoSimulation:
             automation = True
             tor_step: int | None = None
             start_lane: int | None = None
+            squeezing = standing = False
             for step in range(1, steps + 1):
                 ls.simulationStep()
                 for vid in ls.simulation.getDepartedIDList():
@@ -153,7 +191,12 @@ class SumoSimulation:
                                    ls.vehicle.getWidth(vid), ls.vehicle.getHeight(vid))
                     if vid == c.ego_id:
                         ls.vehicle.setLaneChangeMode(vid, LC_MODE_AUTOMATION)
+                    else:  # a vehicle type may fix its lane-change mode (scenario data)
+                        mode = ls.vehicletype.getParameter(ls.vehicle.getTypeID(vid), LC_MODE_PARAM)
+                        if mode:
+                            ls.vehicle.setLaneChangeMode(vid, int(mode))
                 t = round(step * c.step_length, 6)
+                self.log.collisions += ls.simulation.getCollidingVehiclesNumber()
                 results = ls.vehicle.getAllSubscriptionResults()
                 if c.ego_id not in results:
                     if self.log.tor is None and step * c.step_length < 1.0:
@@ -193,6 +236,14 @@ class SumoSimulation:
                     self.log.lane_change_request = t
                     index = ls.vehicle.getLaneIndex(c.ego_id)
                     ls.vehicle.changeLane(c.ego_id, index + 1, max(c.duration, 1.0))
+                if (self.log.lane_change_request is not None and self.log.lane_change is None
+                        and not squeezing and ego["speed"] < SQUEEZE_SPEED):
+                    squeezing = True
+                    ls.vehicle.setParameter(c.ego_id, "laneChangeModel.lcAssertive", SQUEEZE_ASSERTIVE)
+                if (squeezing and not standing and self.log.lane_change is None
+                        and ego["speed"] < STANDING_SPEED):
+                    standing = True
+                    ls.vehicle.setLaneChangeMode(c.ego_id, LC_MODE_STANDING)
                 if self.log.lane_change is None and ego["lane"] != start_lane:
                     self.log.lane_change = t
                     self.log.lane_change_from, self.log.lane_change_to = start_lane, ego["lane"]
@@ -220,14 +271,14 @@ class SumoSimulation:
     def _state(self, vid: str, res: dict, static: tuple, tc) -> dict:
         vclass, length, width, height = static
         fx, fy = res[tc.VAR_POSITION]
-        yaw = math.radians(90.0 - res[tc.VAR_ANGLE])
-        lane = self.layout.lane_ids.get(res[tc.VAR_LANE_ID])
+        x, y, yaw = centre_from_front(fx, fy, res[tc.VAR_ANGLE], length)
+        lane = self.layout.lane_at(res[tc.VAR_LANE_ID], y)
         if lane is None:
             raise RuntimeError(f"vehicle {vid} is on an unknown lane {res[tc.VAR_LANE_ID]!r}")
         signals = res[tc.VAR_SIGNALS]
         return {
             "id": vid, "type": _VCLASS_TYPE.get(vclass, "car"),
-            "x": fx - 0.5 * length * math.cos(yaw), "y": fy - 0.5 * length * math.sin(yaw),
+            "x": x, "y": y,
             "front": fx, "yaw": yaw, "speed": res[tc.VAR_SPEED], "acc": res[tc.VAR_ACCELERATION],
             "lane": lane, "sumo_lane": res[tc.VAR_LANE_ID],
             "length": length, "width": width, "height": height,

@@ -1,0 +1,152 @@
+"""`situ simulate`: run the SUMO construction-site take-over through the full pipeline.
+
+The scenario (fixtures/sumo/construction_site/) is simulated headless with libsumo; a seeded driver
+model (situ.sim.gaze_model) supplies the gaze and decides when the driver takes over and changes
+lanes. Each recorded frame goes through situ.pipeline.Assessor; the assessments are written as JSON
+lines to standard output (or --out), a summary per simulated second to standard error, and with
+--record the input records themselves (CONTRACT.md JSON lines; replay them with `situ run`).
+
+Regenerate the bundled scenario file with
+
+    situ simulate --record fixtures/construction_site.jsonl --profile attentive --seed 1 --rate 10
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+
+DEFAULT_RATE = 10.0
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "simulate",
+        help="simulate the construction-site take-over in SUMO and assess it live",
+        description="Simulate the take-over at a construction site (SUMO, headless) with a simulated "
+                    "driver, assess every recorded frame, and write the assessments as JSON lines.",
+    )
+    p.add_argument("--profile", default="attentive",
+                   help="driver profile: attentive, distracted or late_left (default: attentive)")
+    p.add_argument("--seed", type=int, default=1, help="seed of the driver model (default: 1)")
+    p.add_argument("--duration", type=float, default=30.0, metavar="S",
+                   help="simulated seconds (default: 30)")
+    p.add_argument("--rate", type=float, default=DEFAULT_RATE, metavar="HZ",
+                   help=f"frames per second recorded and assessed (default: {DEFAULT_RATE:g}); a whole "
+                        "number of simulation steps (20 Hz) apart")
+    p.add_argument("--record", metavar="FILE.jsonl", help="write the input records (CONTRACT.md) to FILE")
+    p.add_argument("--out", metavar="FILE", help="write the assessments to FILE instead of standard output")
+    p.add_argument("--no-assess", action="store_true",
+                   help="only simulate (and --record); do not run the pipeline")
+    p.add_argument("--quiet", action="store_true", help="no per-second summary on standard error")
+    p.add_argument("--traffic-seed", type=int, default=42, help="SUMO's random seed (default: 42)")
+    p.add_argument("--step-length", type=float, default=0.05, metavar="S", help="SUMO step (default: 0.05)")
+    p.add_argument("--tor-budget", type=float, default=12.0, metavar="S",
+                   help="time before the ODD boundary when the take-over request starts (default: 12)")
+    p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
+                   help="override a KB #const, e.g. -c fixation_threshold=70 (repeatable)")
+    p.set_defaults(func=run)
+
+
+def _dump(record: dict) -> str:
+    return json.dumps(record, separators=(",", ":"), ensure_ascii=False)
+
+
+def _summary(record: dict, assessment: dict | None) -> str:
+    ego, auto = record["ego"], record["automation"]
+    parts = [f"t={record['t']:6.1f}s", f"lane {ego['current_lane']:>2}",
+             f"auto {'on ' if auto['ego_automation_state'] else 'off'}"]
+    if auto["takeover_request"]:
+        parts.append(f"TOR {auto['time_until_odd_boundary']:4.1f}s c{auto['criticality_level']}")
+    else:
+        parts.append("TOR  -       ")
+    parts.append("audio" if record.get("audio_signal") else "     ")
+    if assessment is not None:
+        aw = assessment["awareness"]
+        parts.append(f"l1 {aw['l1']:.2f} l2 {aw['l2']:.2f} l3 {aw['l3']:.2f}")
+        top = aw["divergences"][0] if aw["divergences"] else None
+        parts.append(f"top {top['kind']} {top['element']} ({top['priority']})" if top else "top -")
+    return "situ: " + "  ".join(parts)
+
+
+def run(args) -> int:
+    from .run import parse_consts
+
+    try:
+        from ..sources.sumo import SimulationConfig, SumoSimulation
+        from ..sim.gaze_model import PROFILES
+    except ImportError as err:
+        print(f"situ simulate: SUMO is not available ({err}); pip install eclipse-sumo libsumo sumolib",
+              file=sys.stderr)
+        return 2
+    if args.profile not in PROFILES:
+        print(f"situ simulate: unknown profile {args.profile!r} (known: {', '.join(sorted(PROFILES))})",
+              file=sys.stderr)
+        return 2
+    if args.rate <= 0 or args.duration <= 0 or args.step_length <= 0:
+        print("situ simulate: --rate, --duration and --step-length must be positive", file=sys.stderr)
+        return 2
+    every = max(1, round(1.0 / (args.rate * args.step_length)))
+    if abs(every * args.step_length * args.rate - 1.0) > 1e-6:
+        print(f"situ simulate: recording every {every} steps of {args.step_length:g} s "
+              f"({1.0 / (every * args.step_length):g} Hz)", file=sys.stderr)
+    assessor = None
+    if not args.no_assess:
+        from ..config import Config
+        from ..pipeline import Assessor
+
+        try:
+            assessor = Assessor(config=Config(consts=parse_consts(args.const)), source="sumo:construction_site")
+        except ValueError as err:
+            print(f"situ simulate: {err}", file=sys.stderr)
+            return 2
+    config = SimulationConfig(profile=args.profile, seed=args.seed, duration=args.duration, rate=args.rate,
+                              traffic_seed=args.traffic_seed, step_length=args.step_length,
+                              tor_budget=args.tor_budget)
+    try:
+        simulation = SumoSimulation(config)
+    except RuntimeError as err:
+        print(f"situ simulate: {err}", file=sys.stderr)
+        return 2
+    out = None
+    if assessor is not None:
+        out = open(args.out, "w", encoding="utf-8") if args.out else sys.stdout
+    record_file = open(args.record, "w", encoding="utf-8", newline="\n") if args.record else None
+    frames = 0
+    last_second = None
+    sim_t = 0.0
+    start = time.perf_counter()
+    try:
+        for record in simulation.records():
+            if record_file is not None:
+                record_file.write(_dump(record) + "\n")
+            assessment = assessor.feed(record) if assessor is not None else None
+            if "road" in record:
+                continue
+            frames += 1
+            sim_t = record["t"]
+            if assessment is not None:
+                out.write(assessment.to_json() + "\n")
+            second = int(sim_t)
+            if not args.quiet and second != last_second:
+                last_second = second
+                print(_summary(record, assessment.to_dict() if assessment is not None else None),
+                      file=sys.stderr, flush=True)
+    finally:
+        if record_file is not None:
+            record_file.close()
+        if out is not None and out is not sys.stdout:
+            out.close()
+        elif out is not None:
+            out.flush()
+    wall = time.perf_counter() - start
+    log = simulation.log
+    events = ", ".join(f"{name} {value:.2f}s" for name, value in
+                       (("TOR", log.tor), ("take-over", log.takeover),
+                        ("lane change start", log.lane_change_request), ("lane change", log.lane_change))
+                       if value is not None)
+    print(f"situ: {frames} frames, {sim_t:.1f} simulated s in {wall:.1f} wall s "
+          f"({sim_t / wall if wall > 0 else float('inf'):.2f}x real time); {events or 'no take-over'}",
+          file=sys.stderr)
+    return 0
