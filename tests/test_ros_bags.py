@@ -81,8 +81,10 @@ def test_bag_stamps_and_kinds(tmp_path, records):
 
     with Reader(path) as reader:
         topics = {c.topic: c.msgtype for c in reader.connections}
+        latched = {c.topic: c.ext.latching for c in reader.connections}
         stamps = [(c.topic, ts) for c, ts, _ in reader.messages()]
     assert topics == {"/situ/road": rosmsg.ROAD, "/situ/scene": rosmsg.SCENE}
+    assert latched["/situ/road"] == 1 and not latched["/situ/scene"]  # rosbag play latches the road
     first_t = next(r["t"] for r in records if "road" not in r)
     assert stamps[0] == ("/situ/road", rosmsg.seconds_to_ns(100.0 + first_t))
     scene_ts = [ts for topic, ts in stamps if topic == "/situ/scene"]
@@ -175,6 +177,12 @@ def test_errors(tmp_path, records, assessed):
         list(bags.read_bag_records(tmp_path))
     with pytest.raises(FileNotFoundError):
         list(bags.read_bag_records(tmp_path / "missing.bag"))
+    (tmp_path / "garbage.bag").write_bytes(b"#ROSBAG V1.2\nnot really")
+    with pytest.raises(bags.BagError, match="cannot read it as a ROS 1 bag"):
+        list(bags.read_bag_records(tmp_path / "garbage.bag"))
+    (tmp_path / "garbage.mcap").write_bytes(b"\x89MCAP0\r\n" + b"\0" * 64)
+    with pytest.raises(bags.BagError, match="cannot read it as a ROS 2 bag"):
+        list(bags.read_bag_records(tmp_path / "garbage.mcap"))
     # a record that does not fit the messages: named, and no partial bag left
     bad = json.loads(json.dumps(records[:4]))
     bad[2]["vehicles"][0]["lane"] = "left"
@@ -343,3 +351,20 @@ def test_debian_rosbag_reads_our_bags(tmp_path, records):
     frames = [r for r in records if "road" not in r]
     assert len(msgs) == len(frames)
     assert rosmsg.scene_to_record(msgs[-1]) == frames[-1]
+
+
+def test_cli_ros_bag(tmp_path, records, capsys):
+    from rosbags.rosbag1 import Reader
+
+    from situ.cli import main
+
+    out = tmp_path / "drive.bag"
+    assert main(["ros-bag", str(SCENARIO), str(out)]) == 0
+    assert list(bags.read_bag_records(out)) == records
+    first = next(r for r in records if "road" not in r)["t"]
+    with Reader(out) as reader:
+        assert reader.start_time == rosmsg.seconds_to_ns(bags.DEFAULT_START + first)
+    assert main(["ros-bag", str(out), str(tmp_path / "again_dir"), "--format", "mcap"]) == 0
+    assert list(bags.read_bag_records(tmp_path / "again_dir")) == records
+    assert main(["ros-bag", str(SCENARIO), str(out)]) == 1  # never overwrites
+    assert "exists already" in capsys.readouterr().err

@@ -30,6 +30,8 @@ catkin build is needed.
 from __future__ import annotations
 
 import dataclasses
+import json
+import sys
 import threading
 import time
 from typing import Any, Callable, Mapping
@@ -182,6 +184,7 @@ class DriveState:
 
         parse_road(record, source=f"{self.source} road")  # raises FrameError: keep the old road
         self.road = record
+        self.log("info", f"road: {json.dumps(record['road'], sort_keys=True)}")
         self._new_drive("a new road")
 
     def assess(self, record: dict):
@@ -294,7 +297,8 @@ class SituNode:
             if time.monotonic() - last_report > 30.0:
                 last_report = time.monotonic()
                 self._report(rospy.loginfo)
-        self._report(rospy.loginfo)
+        # rospy's logging is closed by now: the summary goes to standard error
+        self._report(lambda text: print(text, file=sys.stderr, flush=True))
 
     def _report(self, log) -> None:
         st = self.state

@@ -32,7 +32,7 @@ def register(subparsers) -> None:
             "situ_msgs/Road), assesses each frame and publishes situ_msgs/Assessment, the "
             "attention target (std_msgs/String) and the JSON line. The options set defaults; the "
             "node's private parameters (~scene_topic, ~fixation_threshold, ~consts, ...) override "
-            "them. Trailing ROS arguments (remappings like scene:=/sim/scene, __name:=situ2, "
+            "them. Trailing ROS arguments (remappings like /situ/scene:=/sim/scene, __name:=situ2, "
             "_fixation_threshold:=70) are passed to rospy. Needs a running master (roscore)."
         ),
     )
@@ -67,6 +67,25 @@ def register(subparsers) -> None:
                    help="seconds to let subscribers connect before the first frame (default 1)")
     q.add_argument("ros_args", nargs="*", metavar="ROS_ARG")
     q.set_defaults(func=run_play)
+
+    b = subparsers.add_parser(
+        "ros-bag",
+        help="convert a scenario (JSON lines or a bag) into a ROS 1 or ROS 2 bag",
+        description=(
+            "Write the records of INPUT as situ_msgs/Road and situ_msgs/Scene messages into the new "
+            "bag OUTPUT: NAME.bag is a ROS 1 bag, NAME.mcap a bare MCAP file, NAME.db3 a bare sqlite3 "
+            "file, any other name a ROS 2 bag directory (sqlite3 storage, or --format mcap). Bag time "
+            "is --start plus the scenario's t. Needs no ROS installation."
+        ),
+    )
+    b.add_argument("input", metavar="INPUT")
+    b.add_argument("output", metavar="OUTPUT")
+    b.add_argument("--format", choices=["ros1", "sqlite3", "mcap"], default=None, dest="fmt")
+    b.add_argument("--start", type=float, default=1.0, metavar="S",
+                   help="bag time of t=0 in seconds (default 1: ROS 1 tools skip time 0)")
+    b.add_argument("--scene-topic", default="/situ/scene", metavar="TOPIC")
+    b.add_argument("--road-topic", default="/situ/road", metavar="TOPIC")
+    b.set_defaults(func=run_bag)
 
 
 def _import_ros() -> bool:
@@ -126,4 +145,21 @@ def run_play(args: argparse.Namespace) -> int:
         wait=args.wait,
     )
     print(f"situ ros-play: published {sent} frames", file=sys.stderr)
+    return 0
+
+
+def run_bag(args: argparse.Namespace) -> int:
+    from situ.rosmsg import MessageError
+    from situ.sources import read_records
+    from situ.sources.bags import BagError, convert_records_to_bag
+
+    try:
+        frames = convert_records_to_bag(
+            args.output, read_records(args.input), args.fmt,
+            scene_topic=args.scene_topic, road_topic=args.road_topic, start=args.start,
+        )
+    except (MessageError, BagError, FileExistsError, FileNotFoundError, ValueError) as err:
+        print(f"situ ros-bag: {err}", file=sys.stderr)
+        return 1
+    print(f"situ ros-bag: wrote {frames} frames to {args.output}", file=sys.stderr)
     return 0

@@ -1,13 +1,28 @@
-"""Sinks beyond standard output: ROS bags and Foxglove MCAP files (optional extras)."""
+"""Sinks beyond standard output: ROS bags and Foxglove MCAP files."""
 
 from __future__ import annotations
+
+
+class BagSink:
+    """`situ run --out-bag FILE`: the assessments on /situ/assessment (ROS 1 .bag, ROS 2 directory or .mcap)."""
+
+    def __init__(self, path: str):
+        from ..sources.bags import AssessmentBagWriter
+        self.writer = AssessmentBagWriter(path).__enter__()
+
+    def write(self, assessment) -> None:
+        self.writer.write(assessment.to_dict())
+
+    def close(self) -> None:
+        self.writer.__exit__(None, None, None)
 
 
 def open_sinks(args) -> list:
     """The extra sinks a `situ run` asked for; each has write(assessment) and close()."""
     sinks = []
     if getattr(args, "out_bag", None):
-        raise SystemExit("situ: --out-bag is not available in this installation")
+        sinks.append(BagSink(args.out_bag))
     if getattr(args, "mcap", None):
-        raise SystemExit("situ: --mcap is not available in this installation")
+        from .foxglove_mcap import McapSink
+        sinks.append(McapSink(args.mcap))
     return sinks

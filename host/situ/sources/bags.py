@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import shutil
 import tempfile
-from contextlib import ExitStack
 from pathlib import Path
 from typing import Any, Iterable, Iterator, Mapping
 
@@ -41,6 +40,10 @@ ATTENTION_TOPIC = "/situ/attention_target"
 
 #: Output formats: a ROS 1 bag, a ROS 2 bag with sqlite3 storage, a ROS 2 bag with MCAP storage.
 FORMATS = ("ros1", "sqlite3", "mcap")
+
+#: Bag time of scenario time t = 0, in seconds: bag time is ``start + t``. Not 0, because ROS 1
+#: tools take time 0 for "unset" (``rosbag play`` skips messages stamped 0).
+DEFAULT_START = 1.0
 
 # rosbag2 metadata version written: 8 (read by ROS 2 Iron and later and by rosbags; 9 is Jazzy's).
 ROS2_BAG_VERSION = 8
@@ -141,7 +144,14 @@ def _messages(path: str | Path, topics: Mapping[str, tuple[str, bool]]) -> Itera
     reader, ros_version = _open_reader(path, kind)
     store = rosmsg.typestore(ros_version)
     deserialize = store.deserialize_ros1 if ros_version == 1 else store.deserialize_cdr
-    with reader:
+    try:
+        reader.open()
+    except Exception as err:  # rosbags' ReaderError: not a ROS bag inside, truncated, ...
+        if isinstance(err, OSError):
+            raise
+        hint = " (an MCAP file of situ's Foxglove sink is for viewing, not a recording)" if kind == "mcap" else ""
+        raise BagError(f"{path}: cannot read it as a ROS {ros_version} bag: {err}{hint}") from err
+    try:
         conns = []
         for topic, (msgtype, required) in topics.items():
             conns += _check_connections(path, reader, topic, msgtype, ros_version, required)
@@ -153,6 +163,8 @@ def _messages(path: str | Path, topics: Mapping[str, tuple[str, bool]]) -> Itera
             except Exception as err:  # noqa: BLE001 - a truncated or corrupt message
                 raise BagError(f"{path}: {conn.topic} at {timestamp} ns: cannot deserialise: {err}") from err
             yield conn.topic, timestamp, msg
+    finally:
+        reader.close()
 
 
 def read_bag_records(
@@ -203,7 +215,6 @@ class _BagWriter:
         self.flavour = rosmsg.RosbagsFlavour(self.store)
         self.serialize = self.store.serialize_ros1 if self.ros_version == 1 else self.store.serialize_cdr
         self._connections: dict[str, Any] = {}
-        self._stack = ExitStack()
         self._tmp: Path | None = None
         if self.ros_version == 1:
             from rosbags.rosbag1 import Writer
@@ -221,17 +232,21 @@ class _BagWriter:
         self.writer.open()
         self._open = True
 
-    def connection(self, topic: str, msgtype: str):
+    def connection(self, topic: str, msgtype: str, latched: bool = False):
         conn = self._connections.get(topic)
         if conn is None:
-            conn = self.writer.add_connection(topic, msgtype, typestore=self.store)
+            extra = {"latching": 1} if latched and self.ros_version == 1 else {}
+            conn = self.writer.add_connection(topic, msgtype, typestore=self.store, **extra)
             self._connections[topic] = conn
         return conn
 
-    def write(self, topic: str, msgtype: str, msg, stamp_ns: int) -> None:
+    def write(self, topic: str, msgtype: str, msg, stamp_ns: int, latched: bool = False) -> None:
+        """Write one message; ``latched`` marks the topic latched in a ROS 1 bag, so that
+        ``rosbag play`` hands it to subscribers that connect later (the road)."""
         if stamp_ns < 0:
             raise ValueError(f"bag time must not be negative ({stamp_ns} ns)")
-        self.writer.write(self.connection(topic, msgtype), int(stamp_ns), self.serialize(msg, msgtype))
+        conn = self.connection(topic, msgtype, latched)
+        self.writer.write(conn, int(stamp_ns), self.serialize(msg, msgtype))
 
     def close(self) -> None:
         if not self._open:
@@ -282,18 +297,20 @@ class AssessmentBagWriter(_BagWriter):
         *,
         topic: str = ASSESSMENT_TOPIC,
         attention_topic: str | None = ATTENTION_TOPIC,
+        start: float = DEFAULT_START,
     ):
         super().__init__(path, fmt)
+        self.start = start
         self.topic = topic
         self.attention_topic = attention_topic
         self.count = 0
 
     def write(self, assessment, stamp: float | None = None) -> None:  # type: ignore[override]
         """Write one assessment (an Assessment or its to_dict()); ``stamp`` is the bag time in
-        seconds, by default the assessment's ``t``."""
+        seconds, by default ``start`` plus the assessment's ``t``."""
         if hasattr(assessment, "to_dict"):
             assessment = assessment.to_dict()
-        ns = rosmsg.seconds_to_ns(assessment["t"] if stamp is None else stamp)
+        ns = rosmsg.seconds_to_ns(self.start + assessment["t"] if stamp is None else stamp)
         msg = rosmsg.assessment_to_msg(assessment, self.flavour, stamp_ns=ns)
         super().write(self.topic, rosmsg.ASSESSMENT, msg, ns)
         if self.attention_topic:
@@ -310,15 +327,16 @@ def write_assessment_bag(
     fmt: str | None = None,
     topic: str = ASSESSMENT_TOPIC,
     attention_topic: str | None = ATTENTION_TOPIC,
+    start: float = DEFAULT_START,
 ) -> int:
     """Write assessments (Assessment objects or dicts) into a new bag; returns how many.
 
-    ``stamps``: the bag time of each in seconds (e.g. the input bag's message times); default each
-    assessment's ``t``. The format follows the path (see output_format), ``fmt`` picks the ROS 2
+    ``stamps``: the bag time of each in seconds; default ``start + t`` of each assessment, which
+    lines up with a bag written by convert_records_to_bag with the same ``start``. The format follows the path (see output_format), ``fmt`` picks the ROS 2
     storage for a directory. Consumes ``assessments`` lazily, so it can follow a running pipeline.
     """
     stamp_iter = iter(stamps) if stamps is not None else None
-    with AssessmentBagWriter(path, fmt, topic=topic, attention_topic=attention_topic) as writer:
+    with AssessmentBagWriter(path, fmt, topic=topic, attention_topic=attention_topic, start=start) as writer:
         for assessment in assessments:
             stamp = None
             if stamp_iter is not None:
@@ -337,13 +355,13 @@ def convert_records_to_bag(
     *,
     scene_topic: str = SCENE_TOPIC,
     road_topic: str = ROAD_TOPIC,
-    start: float = 0.0,
+    start: float = DEFAULT_START,
 ) -> int:
     """Write records (e.g. a JSON-lines scenario) into a new bag as Road and Scene messages;
     returns the number of frames.
 
     Bag time and header stamps are ``start + t`` seconds; a road record is stamped like the frame
-    after it (the reader yields it first). Raises rosmsg.MessageError for a record that does not
+    after it (the reader yields it first) and its topic is latched in a ROS 1 bag. Raises rosmsg.MessageError for a record that does not
     fit the messages (the partial bag is removed).
     """
     records = list(records) if not isinstance(records, list) else records
@@ -360,7 +378,7 @@ def convert_records_to_bag(
             if "road" in record:
                 t = next_t[i] if isinstance(next_t[i], (int, float)) else 0.0
                 ns = rosmsg.seconds_to_ns(start + t)
-                writer.write(road_topic, rosmsg.ROAD, rosmsg.record_to_road(record, flavour, ns), ns)
+                writer.write(road_topic, rosmsg.ROAD, rosmsg.record_to_road(record, flavour, ns), ns, latched=True)
             else:
                 t = record.get("t")
                 if isinstance(t, bool) or not isinstance(t, (int, float)):

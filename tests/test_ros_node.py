@@ -1,0 +1,431 @@
+"""The live ROS 1 node (`situ ros`).
+
+The first tests need no ROS: parameters, the newest-only mailbox and the drive state. The others
+need Debian's ROS 1 (`bash .ci/ros.sh`): a fixture starts `roscore -p <free port>` on 127.0.0.1,
+the test process is a rospy node that publishes the bundled scenario, and `situ ros` runs as a
+subprocess; its published assessments must equal the pipeline's for the same frames.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from situ import rosmsg
+from situ.config import Config
+from situ.frame import FrameError
+from situ.pipeline import Assessor, assess_records
+from situ.ros_node import DriveState, LatestSlot, settings_from_params
+from situ.sources import read_records
+
+# Debian's rospy still calls Condition.notifyAll()
+pytestmark = pytest.mark.filterwarnings("ignore:notifyAll:DeprecationWarning")
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIO = ROOT / "fixtures" / "default.jsonl"
+
+
+def scenario_records() -> list[dict]:
+    if SCENARIO.exists():
+        return list(read_records(SCENARIO))
+    from situ.synthetic import takeover_drive  # pragma: no cover
+
+    return takeover_drive(seed=1)
+
+
+RECORDS = scenario_records()
+ROAD = next(r for r in RECORDS if "road" in r)
+FRAMES = [r for r in RECORDS if "road" not in r]
+
+
+def malformed_frames() -> list[dict]:
+    """Frames that convert to a Scene message but that the frame parser rejects."""
+    out = []
+
+    def variant(mutate):
+        r = json.loads(json.dumps(FRAMES[1]))
+        mutate(r)
+        out.append(r)
+
+    variant(lambda r: r["vehicles"][0].__setitem__("lane", 0))                    # the reference line
+    variant(lambda r: r["vehicles"][0].__setitem__("fixation_probability", 1.5))  # not a probability
+    variant(lambda r: r["ego"]["position"].__setitem__(0, math.nan))              # not finite
+    variant(lambda r: r["vehicles"][0].__setitem__("ID", ""))                     # empty id
+    variant(lambda r: r["vehicles"][1].__setitem__("ID", r["vehicles"][0]["ID"]))  # duplicate id
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# without ROS
+
+
+KNOWN = {"fixation_threshold": 50, "retention_ms": 8000}
+
+
+def test_settings_from_params():
+    config, node, warnings = settings_from_params(
+        {"fixation_threshold": 70, "consts": {"retention_ms": 4000.0}, "scene_topic": "/sim/scene",
+         "process_noise": 1, "wait_for_road": True, "unknown_thing": 3},
+        base=Config(consts={"fixation_threshold": 60}), known_consts=KNOWN,
+    )
+    assert config.consts == {"fixation_threshold": 70, "retention_ms": 4000}
+    assert config.process_noise == 1.0
+    assert node["scene_topic"] == "/sim/scene" and node["wait_for_road"] is True
+    assert node["assessment_topic"] == "/situ/assessment"
+    assert warnings == ["ignoring unknown parameter ~unknown_thing"]
+    for bad in ({"consts": {"no_such_const": 1}}, {"fixation_threshold": 0.5}, {"fixation_threshold": True},
+                {"consts": [1]}, {"wait_for_road": "yes"}, {"scene_topic": 3}, {"process_noise": "x"}):
+        with pytest.raises(ValueError):
+            settings_from_params(bad, known_consts=KNOWN)
+
+
+def test_settings_use_the_kb_constants():
+    config, _, _ = settings_from_params({"fixation_threshold": 80})
+    assert config.consts == {"fixation_threshold": 80}
+
+
+def test_latest_slot_keeps_only_the_newest():
+    slot = LatestSlot()
+    assert slot.take(timeout=0.01) == (False, None)
+    for i in range(5):
+        slot.put(i)
+    assert slot.take(timeout=0.01) == (True, 4)
+    assert (slot.received, slot.dropped) == (5, 4)
+    assert slot.take(timeout=0.01) == (False, None)
+
+    got = []
+    consumer = threading.Thread(target=lambda: got.append(slot.take(timeout=5)))
+    consumer.start()
+    time.sleep(0.05)
+    slot.put("late")
+    consumer.join(5)
+    assert got == [(True, "late")]
+
+
+def test_drive_state_skips_bad_frames_and_restarts():
+    logs = []
+    state = DriveState(Config(), lambda level, text: logs.append((level, text)))
+    state.set_road(ROAD)
+    expected = Assessor(source="x")
+    expected.feed(ROAD)
+
+    a0 = state.assess(FRAMES[0])
+    assert a0.to_json() == expected.feed(FRAMES[0]).to_json()
+    # a repeated frame (same t) is skipped without touching the pipeline
+    assert state.assess(FRAMES[0]) is None
+    # malformed frames are logged and skipped; the drive goes on
+    for bad in malformed_frames():
+        assert state.assess(bad) is None
+        with pytest.raises(FrameError):
+            expected.feed(bad)
+    assert sum(1 for level, _ in logs if level == "warn") == len(malformed_frames())
+    for f in FRAMES[1:4]:
+        assert state.assess(f).to_json() == expected.feed(f).to_json()
+    # time going back (a restarted simulator) starts a new drive with the same road
+    again = state.assess(FRAMES[0])
+    assert again.to_json() == a0.to_json()
+    assert state.drives == 2 and any("time went back" in text for _, text in logs)
+    # the same road again changes nothing; another road starts a new drive
+    state.set_road(ROAD)
+    assert state.drives == 2
+    state.set_road({"road": {"lanes": [-1, -2, -3]}})
+    assert state.drives == 3
+    with pytest.raises(FrameError):
+        state.set_road({"road": {"lanes": [0]}})
+    assert state.road == {"road": {"lanes": [-1, -2, -3]}}
+
+
+# --------------------------------------------------------------------------------------------
+# with ROS 1
+
+
+def _have_ros() -> str | None:
+    if shutil.which("roscore") is None:
+        return "roscore not installed (bash .ci/ros.sh)"
+    try:
+        import genpy  # noqa: F401
+        import rospy  # noqa: F401
+        import std_msgs.msg  # noqa: F401
+    except ImportError as err:
+        return f"rospy not importable: {err}"
+    return None
+
+
+ros = pytest.mark.skipif(_have_ros() is not None, reason=str(_have_ros()))
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _stop(proc: subprocess.Popen, timeout: float = 20.0) -> None:
+    if proc.poll() is not None:
+        return
+    try:
+        os.killpg(proc.pid, signal.SIGINT)
+        proc.wait(timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(5)
+    except ProcessLookupError:
+        pass
+
+
+@pytest.fixture(scope="module")
+def roscore(tmp_path_factory):
+    """A ROS master on a free port of 127.0.0.1, for this module; the environment points at it."""
+    home = tmp_path_factory.mktemp("ros_home")
+    port = _free_port()
+    env = {
+        "ROS_MASTER_URI": f"http://127.0.0.1:{port}",
+        "ROS_IP": "127.0.0.1",
+        "ROS_HOME": str(home),
+        "ROS_LOG_DIR": str(home / "log"),
+    }
+    saved = {k: os.environ.get(k) for k in [*env, "ROS_HOSTNAME"]}
+    os.environ.pop("ROS_HOSTNAME", None)
+    os.environ.update(env)
+    log = open(home / "roscore.log", "wb")
+    proc = subprocess.Popen(["roscore", "-p", str(port)], stdout=log, stderr=subprocess.STDOUT,
+                            stdin=subprocess.DEVNULL, start_new_session=True)
+    try:
+        import rosgraph
+
+        deadline = time.monotonic() + 60
+        while not rosgraph.is_master_online(f"http://127.0.0.1:{port}"):
+            if proc.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError("roscore did not start:\n" + (home / "roscore.log").read_text(errors="replace"))
+            time.sleep(0.2)
+        yield env
+    finally:
+        _stop(proc)
+        log.close()
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
+class Client:
+    """The test's side: publishes scenes and the road, collects what the node publishes."""
+
+    def __init__(self):
+        import rospy
+        from std_msgs.msg import String
+
+        rospy.init_node("situ_test", anonymous=True, disable_signals=True)
+        self.rospy = rospy
+        classes = rosmsg.genpy_classes()
+        self.flavour = rosmsg.GenpyFlavour(classes)
+        self.cond = threading.Condition()
+        self.json: list[str] = []
+        self.typed: list = []
+        self.attention: list[str] = []
+        self.pub_scene = rospy.Publisher("/situ/scene", classes["situ_msgs/Scene"], queue_size=200)
+        self.pub_road = rospy.Publisher("/situ/road", classes["situ_msgs/Road"], queue_size=1, latch=True)
+        self.subs = [
+            rospy.Subscriber("/situ/assessment_json", String, self._add(self.json, lambda m: m.data)),
+            rospy.Subscriber("/situ/assessment", classes["situ_msgs/Assessment"], self._add(self.typed, lambda m: m)),
+            rospy.Subscriber("/situ/attention_target", String, self._add(self.attention, lambda m: m.data)),
+        ]
+
+    def _add(self, into: list, get):
+        def callback(msg):
+            with self.cond:
+                into.append(get(msg))
+                self.cond.notify_all()
+
+        return callback
+
+    def clear(self) -> None:
+        with self.cond:
+            self.json.clear()
+            self.typed.clear()
+            self.attention.clear()
+
+    def wait_for(self, n: int, timeout: float = 60.0) -> bool:
+        """Wait until n of each output have arrived."""
+        with self.cond:
+            return self.cond.wait_for(
+                lambda: min(len(self.json), len(self.typed), len(self.attention)) >= n, timeout
+            )
+
+    def wait_until(self, pred, timeout: float = 60.0) -> bool:
+        with self.cond:
+            return self.cond.wait_for(pred, timeout)
+
+    def connected(self) -> bool:
+        return (self.pub_scene.get_num_connections() > 0 and self.pub_road.get_num_connections() > 0
+                and all(s.get_num_connections() > 0 for s in self.subs))
+
+    def publish_road(self, record: dict) -> None:
+        self.pub_road.publish(rosmsg.record_to_road(record, self.flavour, 0))
+
+    def publish(self, record: dict, stamp_ns: int | None = None) -> int:
+        stamp = rosmsg.seconds_to_ns(1000.0 + record["t"]) if stamp_ns is None else stamp_ns
+        self.pub_scene.publish(rosmsg.record_to_scene(record, self.flavour, stamp))
+        return stamp
+
+
+@pytest.fixture(scope="module")
+def client(roscore):
+    c = Client()
+    yield c
+    c.rospy.signal_shutdown("tests done")
+
+
+class Node:
+    def __init__(self, proc: subprocess.Popen, log: Path):
+        self.proc, self.log = proc, log
+
+    def output(self) -> str:
+        return self.log.read_text(errors="replace")
+
+
+@pytest.fixture
+def start_node(roscore, client, tmp_path):
+    """start_node(*ros_args): run `situ ros --wait-for-road` and wait until it is connected."""
+    nodes: list[Node] = []
+
+    def start(*args: str) -> Node:
+        if client.rospy.has_param("/situ"):  # private parameters outlive a node: start clean
+            client.rospy.delete_param("/situ")
+        client.publish_road(ROAD)
+        log = tmp_path / f"node{len(nodes)}.log"
+        env = dict(os.environ, PYTHONUNBUFFERED="1")
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "situ.cli", "ros", "--wait-for-road", *args],
+            stdout=open(log, "wb"), stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+            env=env, cwd=ROOT, start_new_session=True,
+        )
+        node = Node(proc, log)
+        nodes.append(node)
+        deadline = time.monotonic() + 90
+        while not client.connected():
+            if proc.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError(f"situ ros did not come up:\n{node.output()}")
+            time.sleep(0.1)
+        deadline = time.monotonic() + 30  # the latched road has been delivered and handled
+        while "road: " not in node.output():
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"situ ros did not start:\n{node.output()}")
+            time.sleep(0.05)
+        time.sleep(0.5)
+        client.clear()
+        return node
+
+    yield start
+    for node in nodes:
+        _stop(node.proc)
+        print(node.output())  # shown when a test fails
+
+
+def _expected(records, config=None) -> list:
+    return list(assess_records([ROAD, *records], config=config))
+
+
+@ros
+def test_published_assessments_equal_the_pipeline(client, start_node):
+    node = start_node()
+    expected = _expected(FRAMES)
+    stamps = []
+    for i, frame in enumerate(FRAMES):
+        stamps.append(client.publish(frame))
+        assert client.wait_for(i + 1, 60), f"no assessment for frame {i}:\n{node.output()}"
+    assert client.json == [a.to_json() for a in expected]
+    assert [rosmsg.msg_to_assessment(m) for m in client.typed] == [a.to_dict() for a in expected]
+    assert [rosmsg.stamp_ns(m.header) for m in client.typed] == stamps
+    assert client.attention == [a.awareness.attention_target or "" for a in expected]
+    assert node.proc.poll() is None
+
+
+@ros
+def test_parameters_reach_the_kb(client, start_node):
+    frames = FRAMES[:30]
+    consts = {"fixation_threshold": 95, "retention_ms": 4000}
+    node = start_node("_fixation_threshold:=95", "_consts:={retention_ms: 4000}")
+    for i, frame in enumerate(frames):
+        client.publish(frame)
+        assert client.wait_for(i + 1, 60), node.output()
+    expected = _expected(frames, Config(consts=consts))
+    assert client.json == [a.to_json() for a in expected]
+    assert client.json != [a.to_json() for a in _expected(frames)]  # the parameters mattered
+    assert "fixation_threshold=95" in node.output() and "retention_ms=4000" in node.output()
+
+
+@ros
+def test_malformed_messages_are_skipped(client, start_node):
+    node = start_node()
+    bad = malformed_frames()
+    client.publish(FRAMES[0])
+    assert client.wait_for(1, 60), node.output()
+    for record in bad:
+        client.publish(record)
+        time.sleep(0.3)  # one at a time, so none is dropped as stale instead
+    for i, frame in enumerate(FRAMES[1:4]):
+        client.publish(frame)
+        assert client.wait_for(2 + i, 60), node.output()
+
+    deadline = time.monotonic() + 10
+    while node.output().count("skipping a malformed scene") < len(bad) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert node.output().count("skipping a malformed scene") == len(bad), node.output()
+
+    assessor = Assessor()
+    assessor.feed(ROAD)
+    expected = [assessor.feed(FRAMES[0]).to_json()]
+    for record in bad:
+        with pytest.raises(FrameError):
+            assessor.feed(record)
+    expected += [assessor.feed(f).to_json() for f in FRAMES[1:4]]
+    assert client.json == expected
+    assert node.proc.poll() is None
+
+
+@ros
+def test_a_burst_drops_old_frames_and_ends_on_the_newest(client, start_node):
+    node = start_node()
+    for frame in FRAMES:  # as fast as rospy sends: far faster than the node assesses
+        client.publish(frame)
+    last = FRAMES[-1]["t"]
+    assert client.wait_until(lambda: any(json.loads(j)["t"] == last for j in client.json), 120), node.output()
+    time.sleep(0.5)
+    ts = [json.loads(j)["t"] for j in client.json]
+    assert ts == sorted(set(ts)) and ts[-1] == last
+    assert 0 < len(ts) < len(FRAMES)  # frames were dropped, not queued
+    assert node.proc.poll() is None
+
+
+@ros
+def test_message_md5sums_match_catkin():
+    """genpy's classes and the rosbags typestore agree with genmsg (what catkin would build)."""
+    genmsg = pytest.importorskip("genmsg")
+    import genmsg.gentools
+    import genmsg.msg_loader
+
+    std = Path("/usr/share/std_msgs/msg")
+    if not std.is_dir():
+        pytest.skip("std_msgs .msg files not installed (ros-std-msgs)")
+    ctx = genmsg.MsgContext.create_default()
+    search = {"situ_msgs": [str(rosmsg.msg_dir())], "std_msgs": [str(std)]}
+    classes = rosmsg.genpy_classes()
+    for name in ("Scene", "Road", "Assessment"):
+        spec = genmsg.msg_loader.load_msg_by_type(ctx, f"situ_msgs/{name}", search)
+        genmsg.msg_loader.load_depends(ctx, spec, search)
+        md5 = genmsg.gentools.compute_md5(ctx, spec)
+        assert classes[f"situ_msgs/{name}"]._md5sum == md5
+        assert rosmsg.ros1_definition(f"situ_msgs/{name}")[1] == md5
