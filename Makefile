@@ -16,7 +16,7 @@ $(BIN)/situ: pyproject.toml
 venv: $(BIN)/situ
 
 run: $(BIN)/situ
-	$(BIN)/situ run $(SCENARIO)
+	@$(BIN)/situ run $(SCENARIO)
 
 test: $(BIN)/situ
 	$(BIN)/python -m pytest -q

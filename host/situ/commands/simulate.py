@@ -92,6 +92,8 @@ def run(args) -> int:
         print(f"situ simulate: recording every {every} steps of {args.step_length:g} s "
               f"({1.0 / (every * args.step_length):g} Hz)", file=sys.stderr)
     assessor = None
+    from ..frame import FrameError
+
     if not args.no_assess:
         from ..config import Config
         from ..pipeline import Assessor
@@ -113,7 +115,7 @@ def run(args) -> int:
     if assessor is not None:
         out = open(args.out, "w", encoding="utf-8") if args.out else sys.stdout
     record_file = open(args.record, "w", encoding="utf-8", newline="\n") if args.record else None
-    frames = 0
+    frames = skipped = 0
     last_second = None
     sim_t = 0.0
     start = time.perf_counter()
@@ -121,7 +123,12 @@ def run(args) -> int:
         for record in simulation.records():
             if record_file is not None:
                 record_file.write(_dump(record) + "\n")
-            assessment = assessor.feed(record) if assessor is not None else None
+            try:
+                assessment = assessor.feed(record) if assessor is not None else None
+            except FrameError as err:   # a live source skips bad frames and logs them
+                skipped += 1
+                print(f"situ simulate: skipped bad frame: {err}", file=sys.stderr)
+                continue
             if "road" in record:
                 continue
             frames += 1
@@ -147,6 +154,7 @@ def run(args) -> int:
                         ("lane change start", log.lane_change_request), ("lane change", log.lane_change))
                        if value is not None)
     print(f"situ: {frames} frames, {sim_t:.1f} simulated s in {wall:.1f} wall s "
-          f"({sim_t / wall if wall > 0 else float('inf'):.2f}x real time); {events or 'no take-over'}",
+          f"({sim_t / wall if wall > 0 else float('inf'):.2f}x real time); {events or 'no take-over'}"
+          + (f"; {skipped} bad frames skipped" if skipped else ""),
           file=sys.stderr)
     return 0
