@@ -3,7 +3,7 @@ PYTHON_FOR_VENV ?= /usr/bin/python3
 VENV := .venv
 BIN := $(VENV)/bin
 SCENARIO ?= fixtures/default.jsonl
-EXTRAS ?= test,ros,sim
+EXTRAS ?= test,ros,sim,studies
 
 .PHONY: run test bench fixtures venv clean
 

@@ -119,12 +119,7 @@ def drive_names(paths: list[Path]) -> list[str]:
     return names
 
 
-def read_records(path: str | os.PathLike) -> Iterator[dict]:
-    """The records of a recording (situ.sources.read_records dispatches on the file kind)."""
-    from situ.sources import read_records as _read
-
-    return _read(path)
-
+from situ.sources import read_records  # noqa: E402  (dispatches on the file kind)
 
 # --------------------------------------------------------------------------- per-frame digest
 
@@ -341,12 +336,19 @@ def write_summary(rows: list[dict], out_dir: str | os.PathLike):
 # --------------------------------------------------------------------------- one drive (a Dask task)
 
 
-def _assessor_class(engine: str | None):
-    """The Assessor class: situ.pipeline's, or "module:Class" (a stand-in, for development)."""
-    import importlib
+def _assessor(config: Any, source: str):
+    """An assessor for one drive: in a recycled child process where this worker may have children
+    (clingo never frees a symbol, so a long-lived worker would grow with every drive), else here."""
+    import multiprocessing
 
-    module, _, cls = (engine or "situ.pipeline:Assessor").partition(":")
-    return getattr(importlib.import_module(module), cls or "Assessor")
+    from situ.config import Config
+    from situ.isolated import IsolatedAssessor
+    from situ.pipeline import Assessor
+
+    config = config if config is not None else Config()
+    if multiprocessing.current_process().daemon:
+        return contextlib.nullcontext(Assessor(config=config, source=source))
+    return IsolatedAssessor(config=config, source=source, recycle_every=1000)
 
 
 def assess_drive(
@@ -354,7 +356,6 @@ def assess_drive(
     name: str,
     out_dir: str,
     config: Any = None,
-    engine: str | None = None,
     relevant_range: float = RELEVANT_RANGE,
 ) -> dict:
     """Assess one recording; write DIR/drives/<name>.jsonl; return its summary rows.
@@ -370,12 +371,7 @@ def assess_drive(
     final.unlink(missing_ok=True)
     digests: list[dict] = []
     try:
-        Assessor = _assessor_class(engine)
-        kwargs = {"source": str(path)}
-        if config is not None:
-            kwargs["config"] = config
-        assessor = Assessor(**kwargs)
-        with partial.open("w", encoding="utf-8") as out:
+        with _assessor(config, str(path)) as assessor, partial.open("w", encoding="utf-8") as out:
             for record in read_records(path):
                 a = assessor.feed(record)
                 if a is None:
@@ -403,13 +399,10 @@ def _error_text(err: BaseException) -> str:
     return f"{type(err).__name__}: {text}".splitlines()[0][:500]
 
 
-def _warm_up(path: str | None = None, engine: str | None = None, config: Any = None) -> int:
+def _warm_up(path: str | None = None, config: Any = None) -> int:
     """Import the pipeline in a worker and assess a few frames, so timing excludes start-up."""
-    Assessor = _assessor_class(engine)
     if path:
-        kwargs = {"source": "warm-up"} | ({"config": config} if config is not None else {})
-        assessor = Assessor(**kwargs)
-        with contextlib.suppress(Exception):
+        with _assessor(config, "warm-up") as assessor, contextlib.suppress(Exception):
             for k, record in enumerate(read_records(path)):
                 assessor.feed(record)
                 if k >= 3:
@@ -433,7 +426,10 @@ def dask_client(workers: int | None = None, scheduler: str | None = None):
             yield client
         return
     n = workers or os.cpu_count() or 1
-    with LocalCluster(
+    import dask
+
+    # Non-daemonic workers may start the isolated assessor's child process (see _assessor).
+    with dask.config.set({"distributed.worker.daemon": False}), LocalCluster(
         n_workers=n,
         threads_per_worker=1,
         processes=True,
@@ -456,7 +452,6 @@ def run_on_client(
     out_dir: Path,
     *,
     config: Any = None,
-    engine: str | None = None,
     progress: bool = True,
     relevant_range: float = RELEVANT_RANGE,
 ) -> list[dict]:
@@ -466,7 +461,7 @@ def run_on_client(
     token = uuid.uuid4().hex[:8]
     futures = {
         client.submit(
-            assess_drive, str(p), name, str(out_dir), config, engine, relevant_range,
+            assess_drive, str(p), name, str(out_dir), config, relevant_range,
             key=f"assess-{name}-{token}", pure=False,
         ): (str(p), name)
         for p, name in zip(paths, names)
@@ -490,7 +485,6 @@ def run_batch(
     workers: int | None = None,
     scheduler: str | None = None,
     config: Any = None,
-    engine: str | None = None,
     progress: bool = True,
     relevant_range: float = RELEVANT_RANGE,
 ):
@@ -506,7 +500,7 @@ def run_batch(
     with dask_client(workers, scheduler) as client:
         n_workers = len(client.scheduler_info(n_workers=-1).get("workers", {}))
         results = run_on_client(
-            client, paths, names, out, config=config, engine=engine, progress=progress,
+            client, paths, names, out, config=config, progress=progress,
             relevant_range=relevant_range,
         )
     wall = time.perf_counter() - started
@@ -534,36 +528,45 @@ def bench_scaling(
     inputs: Iterable[str | os.PathLike],
     *,
     workers: tuple[int, ...] = (1, 2),
+    repeat: int = 1,
     config: Any = None,
-    engine: str | None = None,
     out=sys.stdout,
 ) -> dict:
     """Time the same batch on local clusters of 1 and 2 (or `workers`) workers, in one run.
 
     Cluster start-up and each worker's first import of the pipeline are outside the timing (a
     warm-up assesses a few frames on every worker); the timed part is the whole per-drive work:
-    reading, assessing, writing the per-frame file and summarising. Prints one line per worker
-    count and the speed-up; returns {"runs": [...], "speedup": float}."""
+    reading, assessing, writing the per-frame file and summarising. With repeat > 1 the worker
+    counts alternate (1, 2, 1, 2, ...) and the best time of each counts, which damps the effect
+    of other load on the machine. Prints one line per run and the speed-up; returns
+    {"runs": [best run per worker count], "speedup": float}."""
     import tempfile
 
     paths = [p.absolute() for p in discover_inputs(inputs)]
+    if not paths:
+        raise ValueError("no recordings found in the inputs")
     names = drive_names(paths)
-    runs = []
-    for n in workers:
-        with tempfile.TemporaryDirectory(prefix=f"situ-bench-{n}w-") as tmp, dask_client(n) as client:
-            client.run(_warm_up, str(paths[0]), engine, config)
-            t = time.perf_counter()
-            results = run_on_client(client, paths, names, Path(tmp), config=config, engine=engine, progress=False)
-            wall = time.perf_counter() - t
-        frames = sum(r["frames"] for r in results)
-        failed = sum(r["rows"][0]["status"] != "ok" for r in results)
-        runs.append({"workers": n, "seconds": wall, "drives": len(paths), "frames": frames,
-                     "failed": failed, "frames_per_second": frames / wall if wall else None})
-        print(f"workers={n}: {len(paths)} drives, {frames} frames in {wall:.2f} s "
-              f"= {frames / wall:.1f} frames/s ({len(paths) / wall:.2f} drives/s)"
-              + (f", {failed} failed" if failed else ""), file=out, flush=True)
-    base = runs[0]["seconds"]
-    speedup = base / runs[-1]["seconds"] if len(runs) > 1 else 1.0
+    best: dict[int, dict] = {}
+    for _ in range(max(repeat, 1)):
+        for n in workers:
+            with tempfile.TemporaryDirectory(prefix=f"situ-bench-{n}w-") as tmp, dask_client(n) as client:
+                client.run(_warm_up, str(paths[0]), config)
+                t = time.perf_counter()
+                results = run_on_client(client, paths, names, Path(tmp), config=config,
+                                        progress=False)
+                wall = time.perf_counter() - t
+            frames = sum(r["frames"] for r in results)
+            failed = sum(r["rows"][0]["status"] != "ok" for r in results)
+            run = {"workers": n, "seconds": wall, "drives": len(paths), "frames": frames, "failed": failed,
+                   "frames_per_second": frames / wall if wall else None}
+            print(f"workers={n}: {len(paths)} drives, {frames} frames in {wall:.2f} s "
+                  f"= {frames / wall:.1f} frames/s ({len(paths) / wall:.2f} drives/s)"
+                  + (f", {failed} failed" if failed else ""), file=out, flush=True)
+            if n not in best or wall < best[n]["seconds"]:
+                best[n] = run
+    runs = [best[n] for n in workers]
+    speedup = runs[0]["seconds"] / runs[-1]["seconds"] if len(runs) > 1 else 1.0
     if len(runs) > 1:
-        print(f"speed-up {runs[-1]['workers']} vs {runs[0]['workers']} workers: {speedup:.2f}x", file=out, flush=True)
+        print(f"speed-up {runs[-1]['workers']} vs {runs[0]['workers']} workers: {speedup:.2f}x"
+              + (f" (best of {repeat})" if repeat > 1 else ""), file=out, flush=True)
     return {"runs": runs, "speedup": speedup}

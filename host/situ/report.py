@@ -113,7 +113,7 @@ def _plt():
     import matplotlib.pyplot as plt
 
     plt.rcParams.update({"font.size": 9, "axes.titlesize": 10, "figure.dpi": 100,
-                         "svg.hashsalt": "situ", "axes.spines.top": False, "axes.spines.right": False})
+                         "axes.spines.top": False, "axes.spines.right": False})
     return plt
 
 
@@ -292,10 +292,10 @@ def plot_birdseye(assessments: list[dict], row: dict, title: str, records: list[
     fig, axes = plt.subplots(len(frames), 1, figsize=(11, 2.3 * len(frames) + 0.6), squeeze=False)
     for ax, (label, a) in zip(axes[:, 0], frames):
         _draw_birdseye(ax, a, centres, label, records_by_t)
-    fig.legend(handles=_legend_handles(), loc="lower center", ncol=7, fontsize=8,
+    fig.legend(handles=_legend_handles(), loc="lower center", ncol=4, fontsize=8,
                frameon=False, bbox_to_anchor=(0.5, -0.02))
     fig.suptitle(title, x=0.01, ha="left", fontsize=10)
-    fig.tight_layout(rect=(0, 0.05, 1, 0.97))
+    fig.tight_layout(rect=(0, 0.07, 1, 0.97))
     return _png(fig)
 
 

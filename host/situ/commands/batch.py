@@ -23,13 +23,15 @@ def register(subparsers) -> None:
     where.add_argument("--workers", type=int, metavar="N",
                        help="single-threaded worker processes on a local cluster (default: one per core)")
     where.add_argument("--scheduler", metavar="ADDRESS",
-                       help="use a running Dask scheduler, e.g. tcp://10.0.0.5:8786 (DIR must be "
+                       help="use a running Dask scheduler, e.g. tcp://scheduler-host:8786 (DIR must be "
                             "reachable by its workers)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar on standard error")
     p.add_argument("--bench", action="store_true",
                    help="time the batch on 1 and 2 local workers (or --bench-workers) and print the speed-up")
     p.add_argument("--bench-workers", default="1,2", metavar="N,M,...",
                    help="worker counts for --bench (default: 1,2)")
+    p.add_argument("--bench-repeat", type=int, default=1, metavar="K",
+                   help="for --bench: alternate the worker counts K times and keep the best time of each")
     p.add_argument("--relevant-range", type=float, default=None, metavar="M",
                    help="distance in metres within which a vehicle is task-relevant at the TOR (default: 100)")
     p.set_defaults(func=run)
@@ -40,7 +42,7 @@ def run(args: argparse.Namespace) -> int:
 
     if args.bench:
         counts = tuple(int(x) for x in args.bench_workers.split(",") if x.strip())
-        result = batch.bench_scaling(args.inputs, workers=counts)
+        result = batch.bench_scaling(args.inputs, workers=counts, repeat=args.bench_repeat)
         return 0 if all(r["failed"] == 0 for r in result["runs"]) else 1
     if not args.out:
         print("situ batch: --out DIR is required", file=sys.stderr)

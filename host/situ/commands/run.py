@@ -37,6 +37,28 @@ def parse_consts(items: list[str]) -> dict[str, int]:
     return consts
 
 
+class _Tap:
+    """Passes the records on to the assessor and remembers the last frame record for the sinks
+    (the assessor yields each frame's assessment before it takes the next record)."""
+
+    def __init__(self, records, sinks):
+        self.records = iter(records)
+        self.sinks = sinks
+        self.last = None
+
+    def __iter__(self):
+        return self
+
+    def __next__(self):
+        record = next(self.records)
+        if isinstance(record, dict) and "road" in record:
+            for sink in self.sinks:
+                sink.write(record, None)
+        else:
+            self.last = record
+        return record
+
+
 def run(args) -> int:
     from ..pipeline import assess_records
     from ..sinks import open_sinks
@@ -57,14 +79,15 @@ def run(args) -> int:
     sinks = open_sinks(args)
     frames = late = 0
     status = 0
+    tap = _Tap(read_records(args.recording), sinks)
     try:
-        for assessment in assess_records(read_records(args.recording), source=args.recording, config=config,
+        for assessment in assess_records(tap, source=args.recording, config=config,
                                          skip_bad=args.skip_bad, on_skip=on_skip,
                                          recycle_every=args.recycle_every or None):
             out.write(assessment.to_json() + "\n")
             out.flush()   # a later bad frame loses nothing already computed
             for sink in sinks:
-                sink.write(assessment)
+                sink.write(tap.last, assessment)
             frames += 1
             late += assessment.late
     except FrameError as err:

@@ -1,4 +1,6 @@
-"""Sinks beyond standard output: ROS bags and Foxglove MCAP files."""
+"""Sinks beyond standard output: ROS bags and Foxglove MCAP files.
+
+A sink has write(record, assessment) (assessment None for the road record) and close()."""
 
 from __future__ import annotations
 
@@ -10,19 +12,20 @@ class BagSink:
         from ..sources.bags import AssessmentBagWriter
         self.writer = AssessmentBagWriter(path).__enter__()
 
-    def write(self, assessment) -> None:
-        self.writer.write(assessment.to_dict())
+    def write(self, record: dict, assessment) -> None:
+        if assessment is not None:
+            self.writer.write(assessment.to_dict())
 
     def close(self) -> None:
         self.writer.__exit__(None, None, None)
 
 
 def open_sinks(args) -> list:
-    """The extra sinks a `situ run` asked for; each has write(assessment) and close()."""
+    """The extra sinks a `situ run` asked for."""
     sinks = []
     if getattr(args, "out_bag", None):
         sinks.append(BagSink(args.out_bag))
     if getattr(args, "mcap", None):
-        from .foxglove_mcap import McapSink
-        sinks.append(McapSink(args.mcap))
+        from .foxglove_mcap import FoxgloveMcapSink
+        sinks.append(FoxgloveMcapSink(args.mcap))
     return sinks
