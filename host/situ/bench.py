@@ -3,7 +3,10 @@
 Generates highway scenes of N vehicles on 3 lanes (seeded), runs the full
 per-frame pipeline (perception, memory, facts, grounding, solving with
 clingo-dl, draining, comparison) and prints per vehicle count the median and
-95th-percentile ms per frame, frames per second, the split across stages,
+95th-percentile ms per frame, frames per second, the split across stages
+(host before the solve: perception, memory, facts, a fresh Control with the
+KB; grounding; solving; draining: copying the model out and building the
+assessment),
 the ground program size and the peak memory. In the same run: the
 straightforward baseline (a new problem text per frame, parsed by a fresh
 clingo-dl control, no caching of the KB or of symbols) and the clingo

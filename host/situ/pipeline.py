@@ -85,7 +85,7 @@ class Assessor:
         self._carry(model, frame)
         t3 = time.perf_counter()
         self.timings = {"host_before": t1 - t0 + model.timings["facts"], "ground": model.timings["ground"],
-                        "solve": model.timings["solve"], "drain": t3 - t2}
+                        "solve": model.timings["solve"], "drain": t3 - t2 + model.timings["extract"]}
         self.sizes = model.sizes
         self.previous_frame = frame.index
         self.previous_t = frame.t

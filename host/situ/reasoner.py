@@ -50,7 +50,7 @@ class Reasoner:
     def solve(self, facts: Sequence[clingo.Symbol], budget_s: float | None = None) -> Model:
         t0 = time.perf_counter()
         theory = ClingoDLTheory()
-        ctl = clingo.Control(self.args + (["--stats"] if self.statistics else []))
+        ctl = clingo.Control(self.args)
         theory.register(ctl)
         with ast.ProgramBuilder(ctl) as builder:
             add = builder.add
@@ -66,14 +66,17 @@ class Reasoner:
         t2 = time.perf_counter()
 
         found: list[Model] = []
+        extract = [0.0]
 
         def on_model(m: clingo.Model) -> None:
+            e0 = time.perf_counter()
             theory.on_model(m)
             atoms: dict[str, list[clingo.Symbol]] = {}
             for s in m.symbols(shown=True):
                 atoms.setdefault(s.name, []).append(s)
             assignment = dict(theory.assignment(m.thread_id))
             found.append(Model(atoms, assignment))
+            extract[0] += time.perf_counter() - e0
 
         if budget_s is None:
             result = ctl.solve(on_model=on_model)
@@ -90,7 +93,8 @@ class Reasoner:
         if not result.satisfiable or not found:
             raise RuntimeError("the knowledge base has no answer set for this frame (an inconsistent rule?)")
         model = found[-1]
-        model.timings = {"facts": t1 - t0, "ground": t2 - t1, "solve": t3 - t2}
+        # "extract": copying the model's symbols out (inside the solve call, but host work)
+        model.timings = {"facts": t1 - t0, "ground": t2 - t1, "solve": t3 - t2 - extract[0], "extract": extract[0]}
         if self.statistics:
             stats = ctl.statistics["problem"]["lp"]
             model.sizes = {"atoms": int(stats["atoms"]), "rules": int(stats["rules"])}
