@@ -75,10 +75,20 @@ def test_every_rule_file_has_fixtures():
     kb = kb_dir()
     for rule_file in kb.rglob("*.lp"):
         rel = rule_file.relative_to(kb)
-        if rel.parts[0] == "tests" or rel.name in ("main.lp", "inputs.lp"):
+        if rel.parts[0] == "tests" or rel.name == "main.lp":
             continue
         folder = HERE / rel.with_suffix("")
         assert folder.is_dir() and any(folder.glob("*.lp")), f"no fixtures for kb/{rel} (expected in {folder})"
+
+
+def test_every_input_predicate_is_declared():
+    """kb/main.lp with no facts grounds without a single warning (inputs.lp #defines every input)."""
+    messages = []
+    ctl = clingo.Control(["--warn=all"], logger=lambda code, text: messages.append(text))
+    ClingoDLTheory().register(ctl)
+    ctl.add("base", [], rewritten_program())
+    ctl.ground([("base", [])])
+    assert messages == []
 
 
 @pytest.mark.parametrize("path", FIXTURES, ids=[str(p.relative_to(HERE)) for p in FIXTURES])
