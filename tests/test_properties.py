@@ -1,6 +1,5 @@
 """Property-based tests (hypothesis): the parser, the fact conversion and the whole pipeline."""
 
-import copy
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st

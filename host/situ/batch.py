@@ -38,7 +38,7 @@ import time
 import uuid
 from collections import Counter
 from pathlib import Path
-from typing import Any, Iterable, Iterator
+from typing import Any, Iterable
 
 RELEVANT_RANGE = 100.0  # metres from the ego car (centre to centre) for a task-relevant vehicle
 RECORDING_SUFFIXES = (".jsonl", ".ndjson", ".bag", ".mcap", ".db3")

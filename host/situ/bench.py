@@ -15,7 +15,6 @@ command line alone on the same frame programs (the floor the host adds to).
 
 from __future__ import annotations
 
-import json
 import os
 import random
 import resource
@@ -180,7 +179,6 @@ def run_baseline(road: Road, frames) -> dict:
     from .perception import Perception
 
     perception, memory = Perception(), Memory()
-    kb_text = Path(main_file()).read_text(encoding="utf-8")
     carried, previous, per_frame = [], None, []
     for frame in frames:
         t0 = time.perf_counter()
@@ -207,14 +205,12 @@ def run_baseline(road: Road, frames) -> dict:
         memory.retain(known)
         previous = frame.index
         per_frame.append(time.perf_counter() - t0)
-    del kb_text
     warm = per_frame[2:] or per_frame
     return {"median_ms": statistics.median(warm) * 1000, "fps": 1.0 / statistics.median(warm)}
 
 
 def run_cli_floor(road: Road, frames, samples: int = 5) -> dict | None:
     """The clingo-dl command line alone on the same frame programs (its own reported solving time)."""
-    from .facts import Symbols, frame_symbols
 
     assessor = Assessor(road=road)
     captured = []
