@@ -68,13 +68,33 @@ def test_stale_belief_of_an_unobserved_lane_change(handmade_assessments):
     assert fluent(A[65], "driver", "on_lane(v6,-2)") is True
 
 
-def test_driver_who_never_looked_left_has_a_phantom_empty_lane(handmade_assessments):
+def test_driver_who_never_looked_left_gets_the_left_lane_vehicles(handmade_assessments):
     a = handmade_assessments[10]   # the TOR: the driver has looked only at v1 ahead
     divergences = a["awareness"]["divergences"]
-    assert divergences[0] == {"kind": "impossible_lane_change", "element": "change_lane(-3,-2,empty(-2))", "priority": 100}
-    assert a["awareness"]["attention_target"] == "change_lane(-3,-2,empty(-2))"
+    left = {r["id"] for r in a["world"]["relations"] if r["lane"] == "left"}
     unperceived = {d["element"] for d in divergences if d["kind"] == "unperceived_vehicle"}
-    assert {"v2", "v3", "v4", "v7"} <= unperceived   # the left lane (-2) next to the ego lane
+    assert left == {"v2", "v3", "v4", "v7"} and left <= unperceived
+    assert divergences[0]["kind"] == "unperceived_vehicle"
+    assert a["awareness"]["attention_target"] in left
+    # believing the unchecked left lane empty is a divergence too, ranked below the vehicles missed there
+    assert {"kind": "impossible_lane_change", "element": "change_lane(-3,-2,empty(-2))", "priority": 58} in divergences
+
+
+def test_driver_who_looked_at_everything_has_no_unperceived_vehicle(handmade_records):
+    import copy
+
+    from situ import assess_records
+
+    records = copy.deepcopy(handmade_records)
+    for r in records[1:]:
+        for v in r["vehicles"]:
+            v["fixation_probability"], v["fixation_time"] = 0.95, 200
+    out = [a.to_dict() for a in assess_records(records)]
+    for a in out:
+        kinds = {d["kind"] for d in a["awareness"]["divergences"]}
+        assert not kinds & {"unperceived_vehicle", "forgotten_vehicle", "wrong_lane", "phantom_gap",
+                            "impossible_lane_change", "missed_lane_change"}, a["frame"]
+        assert a["awareness"]["l1"] == 1.0 and a["awareness"]["l3"] == 1.0
 
 
 def test_replay_is_byte_identical(tmp_path):

@@ -5,12 +5,13 @@
 % Input : vehicle/3, at/7, rel_long/4, rel_lane/4, rel_order/4, gap/3,
 %         gap_lane/4, possible/3, holds_at/4 (perceived(E), known(E)),
 %         lane_change_task/2, ego/1.
-% Output: relevant/2, divergence/4, score/3.
+% Output: relevant/2, impossible/2, unchecked/2, divergence/4, score/3.
 %
 % Priorities weight what matters for the current task: a lane change the
-% driver believes possible but is not comes first; vehicles count more on the
-% lanes the ego car may change to, and the closer they are (rel_order 1, or
-% alongside) the more.
+% driver believes possible but is not comes first (unless the driver merely
+% has not looked at that lane: then the vehicles missed there come first);
+% vehicles count more on the lanes the ego car may change to, and the closer
+% they are (rel_order 1, or alongside) the more.
 % ============================================================================
 
 %*! relevance_ahead_cm
@@ -30,6 +31,7 @@ A believed position off by more than this (cm) along the road is a position erro
 
 % Base priorities of the divergence kinds (tuning knobs; keep impossible_lane_change highest).
 #const prio_impossible_lane_change = 100.
+#const prio_unchecked_lane_change = 58.
 #const prio_phantom_gap = 80.
 #const prio_unperceived_vehicle = 60.
 #const prio_forgotten_vehicle = 55.
@@ -72,8 +74,12 @@ divergence(position_error, E, prio_position_error + W, T) :-
     weight(E, W, T), at(driver, E, L, XD, _, _, T), at(world, E, L, XW, _, _, T),
     |XD - XW| > position_tolerance_cm.
 divergence(phantom_gap, G, prio_phantom_gap, T) :- gap(driver, G, T), not gap(world, G, T).
-divergence(impossible_lane_change, C, prio_impossible_lane_change, T) :-
-    possible(driver, C, T), not possible(world, C, T).
+impossible(C, T) :- possible(driver, C, T), not possible(world, C, T).
+% Believing a lane empty only because one has not looked at it: the vehicles
+% missed there rank first (pointing at them is what helps), then this.
+unchecked(change_lane(E,L1,L2,empty(L2)), T) :- impossible(change_lane(E,L1,L2,empty(L2)), T).
+divergence(impossible_lane_change, C, prio_impossible_lane_change, T) :- impossible(C, T), not unchecked(C, T).
+divergence(impossible_lane_change, C, prio_unchecked_lane_change, T) :- unchecked(C, T).
 divergence(missed_lane_change, C, prio_missed_lane_change, T) :-
     possible(world, C, T), not possible(driver, C, T).
 
