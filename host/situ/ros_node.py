@@ -151,7 +151,7 @@ class LatestSlot:
 class DriveState:
     """The assessing side of the node, without ROS: roads and scene records in, assessments out.
 
-    Keeps one Assessor per drive; starts a new one when the road changes or time goes back.
+    Keeps one assessor per drive; starts a new one when the road changes or time goes back.
     ``log(level, text)`` receives the node's messages (levels: debug, info, warn, error).
     """
 
@@ -167,10 +167,15 @@ class DriveState:
         self.skipped = 0
 
     def _new_drive(self, why: str) -> None:
-        from situ.pipeline import Assessor
+        # A live node runs for hours: assess in a child process recycled every 1,000 frames, since
+        # clingo never frees a symbol (situ/isolated.py).
+        from situ.isolated import IsolatedAssessor
 
         self.drives += 1
-        self.assessor = Assessor(config=self.config, source=f"{self.source} drive {self.drives}")
+        if self.assessor is not None:
+            self.assessor.close()
+        self.assessor = IsolatedAssessor(config=self.config, source=f"{self.source} drive {self.drives}",
+                                         recycle_every=1000)
         self.last_t = None
         if self.drives > 1:
             self.log("info", f"new drive ({why})")
