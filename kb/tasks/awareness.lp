@@ -73,7 +73,10 @@ divergence(wrong_lane, E, prio_wrong_lane + W, T) :-
 divergence(position_error, E, prio_position_error + W, T) :-
     weight(E, W, T), at(driver, E, L, XD, _, _, T), at(world, E, L, XW, _, _, T),
     |XD - XW| > position_tolerance_cm.
-divergence(phantom_gap, G, prio_phantom_gap, T) :- gap(driver, G, T), not gap(world, G, T).
+% A phantom gap matters where the take-over happens: next to a task-relevant vehicle.
+phantom(gap(A,B), T) :- gap(driver, gap(A,B), T), not gap(world, gap(A,B), T).
+divergence(phantom_gap, gap(A,B), prio_phantom_gap, T) :- phantom(gap(A,B), T), relevant(A, T).
+divergence(phantom_gap, gap(A,B), prio_phantom_gap, T) :- phantom(gap(A,B), T), relevant(B, T).
 impossible(C, T) :- possible(driver, C, T), not possible(world, C, T).
 % Believing a lane empty only because one has not looked at it: the vehicles
 % missed there rank first (pointing at them is what helps), then this.
