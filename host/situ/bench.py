@@ -91,13 +91,8 @@ def scene_records(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0)
     return list(scene_stream(vehicles, frames, seed, rate))
 
 
-def rss_mb() -> float:
-    """The resident set size now (Linux), in MB."""
-    with open("/proc/self/statm") as f:
-        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
-
-
 def _proc_rss_mb(pid: int | str = "self") -> float:
+    """The resident set size of a process now (Linux), in MB."""
     with open(f"/proc/{pid}/statm") as f:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
 
