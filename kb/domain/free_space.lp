@@ -33,7 +33,8 @@ space_to(W, Loc, S, T)       :- candidate_free(W, L, Loc, T), usable_to(L, S).
 %*! free_to(W,Loc,S,T)
 The free location Loc ends at station S (the rear bumper of the vehicle ahead, or the end of the lane). Open-ended locations have no free_to.
 *%
-free_to(W, Loc, S, T) :- candidate_free(W, _, Loc, T), S = #min{ S1 : space_to(W, Loc, S1, T) }, space_to(W, Loc, _, T).
+free_to(W, Loc, S, T) :- space_to(W, Loc, S, T), not space_shorter(W, Loc, S, T).
+space_shorter(W, Loc, S, T) :- space_to(W, Loc, S, T), space_to(W, Loc, S2, T), S2 < S.
 
 %*! free(W,L,Loc,T)
 Loc is a free location on lane L in view W: gap(A,B), behind(E) (behind the rearmost vehicle E), ahead(E) (ahead of the frontmost vehicle E) or empty(L).
