@@ -4,16 +4,16 @@
 %
 % Input : holds_at/4 (the current task), lane_of/4, at/7, adjacent/2,
 %         free/4, free_from/4, free_to/4 (domain/free_space.lp), dimension/3, ego/1.
-% Output: reach/4, candidate/3, possible/3, keep_speed/3, and the difference-logic variables
-%         target(W,C) (the ego's centre station at the horizon, cm) for every
-%         possible lane change C.
+% Output: reach/4, candidate/3, possible/3, keep_speed/3, and the
+%         difference-logic variables target(W,C) (the ego's centre station at
+%         the horizon, cm) for every possible lane change C.
 %
 % change_lane(ego,L1,L2,Loc) is a candidate when the current task of the view
 % calls for a lane change (building situation awareness after a take-over
 % request, or changing lanes after taking over), L2 is adjacent to the ego's
 % lane L1 and Loc is a free location on L2 not plainly out of reach. It is
-% possible when the ego can be
-% in that location at the horizon: the system of difference constraints
+% possible when the ego can be in that location at the horizon: the system of
+% difference constraints
 %    target - pos(lag) >= half lengths + standstill + lag speed x headway
 %    pos(lead) - target >= half lengths + standstill + ego speed x headway
 %    -brake reach <= target - pos(ego) <= accel reach
