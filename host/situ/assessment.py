@@ -13,27 +13,44 @@ from .units import metres, score
 
 SymbolType = clingo.SymbolType
 
+# Reading a symbol's name costs a few microseconds through clingo's Python API, comparing two
+# symbols a fraction of that: the constants of the output vocabulary are looked up by symbol.
+CONSTANTS = {clingo.Function(n): n for n in ("world", "driver", "ahead", "behind", "overlapping",
+                                             "same", "left", "right", "true", "false")}
+_TEXTS: dict[clingo.Symbol, str] = {}   # fluents and events recur frame after frame
+
 
 def text(symbol: clingo.Symbol) -> str:
     """A term as the contract writes it: strings bare, e.g. gap(v1,v3), change_lane(-2,-1,gap(v1,v3))."""
+    cached = _TEXTS.get(symbol)
+    if cached is None:
+        if len(_TEXTS) > 50_000:
+            _TEXTS.clear()
+        cached = _TEXTS[symbol] = _text(symbol)
+    return cached
+
+
+def _text(symbol: clingo.Symbol) -> str:
     kind = symbol.type
     if kind == SymbolType.String:
         return symbol.string
     if kind == SymbolType.Number:
         return str(symbol.number)
     if kind == SymbolType.Function:
-        args = ",".join(text(a) for a in symbol.arguments)
-        if not symbol.name:
-            return f"({args})"
-        return f"{symbol.name}({args})" if symbol.arguments else symbol.name
+        name, arguments = symbol.name, symbol.arguments
+        if not arguments:
+            return name
+        args = ",".join(_text(a) for a in arguments)
+        return f"{name}({args})" if name else f"({args})"
     return str(symbol)
 
 
 def value(symbol: clingo.Symbol) -> Any:
+    constant = CONSTANTS.get(symbol)
+    if constant in ("true", "false"):
+        return constant == "true"
     if symbol.type == SymbolType.Number:
         return symbol.number
-    if symbol.type == SymbolType.Function and not symbol.arguments and symbol.name in ("true", "false"):
-        return symbol.name == "true"
     return text(symbol)
 
 
@@ -172,9 +189,10 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
     for s in model.get("at"):
         w, e, lane, x, y, v, _ = s.arguments
         eid = e.string
-        stations[(w.name, eid)] = x.number
+        wn = CONSTANTS[w]
+        stations[(wn, eid)] = x.number
         length, width = dimensions.get(eid, (0.0, 0.0))
-        view = views[w.name]
+        view = views[wn]
         view.positions.append(Position(eid, lane.number, metres(x.number), metres(y.number),
                                        metres(v.number), length, width))
         if eid != ego:
@@ -182,37 +200,40 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
 
     lanes: dict[tuple[str, clingo.Symbol], int] = {}
     for s in model.get("gap_lane"):
-        lanes[(s.arguments[0].name, s.arguments[1])] = s.arguments[2].number
+        w, g, lane, _ = s.arguments
+        lanes[(CONSTANTS[w], g)] = lane.number
     for s in model.get("gap_size"):
         w, g, size, _ = s.arguments
         rear, front = g.arguments
-        views[w.name].gaps.append(Gap(lanes[(w.name, g)], rear.string, front.string, metres(size.number)))
+        wn = CONSTANTS[w]
+        views[wn].gaps.append(Gap(lanes[(wn, g)], rear.string, front.string, metres(size.number)))
 
     rel: dict[tuple[str, str], dict] = {}
     for name in ("rel_long", "rel_lane", "rel_order"):
         for s in model.get(name):
             w, e, r, _ = s.arguments
-            entry = rel.setdefault((w.name, e.string), {"long": None, "lane": None, "order": None})
+            entry = rel.setdefault((CONSTANTS[w], e.string), {"long": None, "lane": None, "order": None})
             key = name[4:]
-            entry[key] = r.number if key == "order" else r.name
+            entry[key] = r.number if key == "order" else CONSTANTS[r]
     for (w, eid), entry in rel.items():
         views[w].relations.append(Relation(eid, entry["long"], entry["lane"], entry["order"]))
 
     for s in model.get("holds_at"):
         w, f, v, _ = s.arguments
-        views[w.name].fluents.append({"fluent": text(f), "value": value(v)})
+        views[CONSTANTS[w]].fluents.append({"fluent": text(f), "value": value(v)})
     fixated = []
     for s in model.get("occurs_at"):
         w, e, _ = s.arguments
-        views[w.name].events.append(text(e))
-        if w.name == "driver" and e.name == "sense":
+        event = text(e)
+        views[CONSTANTS[w]].events.append(event)
+        if CONSTANTS[w] == "driver" and event.startswith("sense("):
             fixated.append(e.arguments[0].string)
 
     for s in model.get("possible"):
         w, c, _ = s.arguments
         _, l1, l2, loc = c.arguments
         target = model.assignment.get(clingo.Function("target", [w, c]))
-        views[w.name].lane_changes.append(LaneChange(
+        views[CONSTANTS[w]].lane_changes.append(LaneChange(
             l1.number, l2.number, _location(loc), None if target is None else metres(target)))
 
     divergences = [Divergence(s.arguments[0].name, element_text(s.arguments[0].name, s.arguments[1]),

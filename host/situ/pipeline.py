@@ -14,7 +14,7 @@ from typing import Iterable, Iterator
 
 import clingo
 
-from .assessment import Assessment, drain
+from .assessment import CONSTANTS, Assessment, drain, text
 from .config import Config
 from .facts import Symbols, frame_symbols
 from .frame import Frame, FrameError, Road, is_road_record, parse_frame, parse_road
@@ -99,16 +99,17 @@ class Assessor:
         lanes: dict[str, int] = {}
         for s in self.carried:
             w, f, v, _ = s.arguments
-            if w.name != "driver":
+            if CONSTANTS[w] != "driver":
                 continue
-            if f.name == "known":
+            fluent = text(f)
+            if fluent.startswith("known("):
                 known.add(f.arguments[0].string)
-            elif f.name == "on_lane":
+            elif fluent.startswith("on_lane("):
                 lanes[f.arguments[0].string] = f.arguments[1].number
         vehicles = {v.id: v for v in frame.vehicles}
         for s in model.get("occurs_at"):
             w, e, _ = s.arguments
-            if w.name == "driver" and e.name == "sense":
+            if CONSTANTS[w] == "driver" and text(e).startswith("sense("):
                 v = vehicles[e.arguments[0].string]
                 self.memory.update(v.id, (v.position[0], v.position[1]), (v.velocities[0], v.velocities[1]),
                                    v.type, v.dimension[0], v.dimension[1], v.lane)
