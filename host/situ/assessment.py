@@ -15,8 +15,10 @@ SymbolType = clingo.SymbolType
 
 # Reading a symbol's name costs a few microseconds through clingo's Python API, comparing two
 # symbols a fraction of that: the constants of the output vocabulary are looked up by symbol.
-CONSTANTS = {clingo.Function(n): n for n in ("world", "driver", "ahead", "behind", "overlapping",
-                                             "same", "left", "right", "true", "false")}
+CONSTANTS = {clingo.Function(n): n for n in (
+    "world", "driver", "ahead", "behind", "overlapping", "same", "left", "right", "true", "false",
+    "l1", "l2", "l3", "unperceived_vehicle", "forgotten_vehicle", "position_error", "wrong_lane",
+    "phantom_gap", "impossible_lane_change", "missed_lane_change")}
 _TEXTS: dict[clingo.Symbol, str] = {}   # fluents and events recur frame after frame
 
 
@@ -174,7 +176,7 @@ def _location(loc: clingo.Symbol) -> dict:
     return {"kind": "empty", "lane": args[0].number}
 
 
-def element_text(kind: str, element: clingo.Symbol) -> str:
+def element_text(element: clingo.Symbol) -> str:
     if element.type == SymbolType.String:
         return element.string
     if element.name == "change_lane":   # change_lane(ego,L1,L2,Loc) -> change_lane(L1,L2,Loc)
@@ -186,8 +188,7 @@ def element_text(kind: str, element: clingo.Symbol) -> str:
 def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tuple[float, float]]) -> Assessment:
     views = {"world": View(), "driver": View()}
     stations: dict[tuple[str, str], int] = {}
-    for s in model.get("at"):
-        w, e, lane, x, y, v, _ = s.arguments
+    for w, e, lane, x, y, v in model.get("at"):
         eid = e.string
         wn = CONSTANTS[w]
         stations[(wn, eid)] = x.number
@@ -199,47 +200,41 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
             view.entities.append(eid)
 
     lanes: dict[tuple[str, clingo.Symbol], int] = {}
-    for s in model.get("gap_lane"):
-        w, g, lane, _ = s.arguments
+    for w, g, lane in model.get("gap_lane"):
         lanes[(CONSTANTS[w], g)] = lane.number
-    for s in model.get("gap_size"):
-        w, g, size, _ = s.arguments
+    for w, g, size in model.get("gap_size"):
         rear, front = g.arguments
         wn = CONSTANTS[w]
         views[wn].gaps.append(Gap(lanes[(wn, g)], rear.string, front.string, metres(size.number)))
 
     rel: dict[tuple[str, str], dict] = {}
     for name in ("rel_long", "rel_lane", "rel_order"):
-        for s in model.get(name):
-            w, e, r, _ = s.arguments
+        for w, e, r in model.get(name):
             entry = rel.setdefault((CONSTANTS[w], e.string), {"long": None, "lane": None, "order": None})
             key = name[4:]
             entry[key] = r.number if key == "order" else CONSTANTS[r]
     for (w, eid), entry in rel.items():
         views[w].relations.append(Relation(eid, entry["long"], entry["lane"], entry["order"]))
 
-    for s in model.get("holds_at"):
-        w, f, v, _ = s.arguments
+    for w, f, v in model.get("holds_at"):
         views[CONSTANTS[w]].fluents.append({"fluent": text(f), "value": value(v)})
     fixated = []
-    for s in model.get("occurs_at"):
-        w, e, _ = s.arguments
+    for w, e in model.get("occurs_at"):
         event = text(e)
         views[CONSTANTS[w]].events.append(event)
         if CONSTANTS[w] == "driver" and event.startswith("sense("):
             fixated.append(e.arguments[0].string)
 
-    for s in model.get("possible"):
-        w, c, _ = s.arguments
+    for w, c in model.get("possible"):
         _, l1, l2, loc = c.arguments
         target = model.assignment.get(clingo.Function("target", [w, c]))
         views[CONSTANTS[w]].lane_changes.append(LaneChange(
             l1.number, l2.number, _location(loc), None if target is None else metres(target)))
 
-    divergences = [Divergence(s.arguments[0].name, element_text(s.arguments[0].name, s.arguments[1]),
-                              s.arguments[2].number) for s in model.get("divergence")]
+    divergences = [Divergence(CONSTANTS[kind], element_text(element), priority.number)
+                   for kind, element, priority in model.get("divergence")]
     divergences.sort(key=lambda d: (-d.priority, d.kind, d.element))
-    scores = {s.arguments[0].name: score(s.arguments[1].number) for s in model.get("score")}
+    scores = {CONSTANTS[level]: score(permille.number) for level, permille in model.get("score")}
 
     for w, view in views.items():
         view.entities.sort()

@@ -191,9 +191,8 @@ def run_baseline(road: Road, frames) -> dict:
         theory.prepare(ctl)
         found = []
         ctl.solve(on_model=lambda m: found.append([s for s in m.symbols(shown=True)]))
-        carried = [s for s in found[-1] if s.name == "holds_at"]
-        known = {s.arguments[1].arguments[0].string for s in carried
-                 if s.arguments[0].name == "driver" and s.arguments[1].name == "known"}
+        carried = [s.arguments[:3] for s in found[-1] if s.name == "holds_at"]
+        known = {f.arguments[0].string for w, f, _ in carried if w.name == "driver" and f.name == "known"}
         for v in frame.vehicles:
             if v.id in known:
                 memory.update(v.id, v.position[:2], v.velocities[:2], v.type, v.dimension[0], v.dimension[1], v.lane)

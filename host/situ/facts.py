@@ -223,9 +223,9 @@ class MemoryRow:
 
 def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
                   memory: Sequence[MemoryRow], fixations: dict[str, tuple[float, float]],
-                  carried: Sequence[clingo.Symbol], cache: Symbols) -> list[clingo.Symbol]:
+                  carried: Sequence[Sequence[clingo.Symbol]], cache: Symbols) -> list[clingo.Symbol]:
     """All input facts of one frame. `fixations` maps vehicle id -> (probability, ms);
-    `carried` are the holds_at/4 atoms of the previous frame's model."""
+    `carried` are the (view, fluent, value) of the holds_at/4 atoms of the previous frame's model."""
     S = cache.string
     N = cache.number
     T = N(t)
@@ -233,7 +233,7 @@ def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
     if previous is not None:
         out.append(Function("step", [N(previous), T]))
         # holds_at(W,F,V,P) of the previous solve -> was(W,F,V,T)
-        out.extend(Function("was", [*s.arguments[:3], T]) for s in carried)
+        out.extend(Function("was", [w, f, v, T]) for w, f, v in carried)
 
     ego = frame.ego
     lanes = set(road.lanes) if road is not None and road.lanes is not None else None

@@ -27,9 +27,11 @@ def main_file() -> Path:
     return kb_dir() / "main.lp"
 
 
-# What the host drains from a model (main.lp's #show serves the command line).
-HOST_SHOW = ["at/7", "rel_long/4", "rel_lane/4", "rel_order/4", "gap_size/4", "gap_lane/4",
-             "holds_at/4", "occurs_at/3", "possible/3", "divergence/4", "score/3"]
+# What the host drains from a model (main.lp's #show serves the command line): each atom is shown
+# as a tuple (name, arguments without the frame), so the host reads the name by comparing one
+# symbol instead of decoding it, and never unpacks an atom twice.
+HOST_SHOW = [("at", 7), ("rel_long", 4), ("rel_lane", 4), ("rel_order", 4), ("gap_size", 4), ("gap_lane", 4),
+             ("holds_at", 4), ("occurs_at", 3), ("possible", 3), ("divergence", 4), ("score", 3)]
 _SHOWS = (ast.ASTType.ShowSignature, ast.ASTType.ShowTerm)
 
 
@@ -52,8 +54,11 @@ def rewritten_statements(path: str | None = None, host_show: bool = False) -> tu
 
     ast.parse_files([str(path or main_file())], lambda stm: theory.rewrite_ast(stm, keep))
     if host_show:
-        shows = "#show.\n" + "".join(f"#show {signature}.\n" for signature in HOST_SHOW)
-        ast.parse_string(shows, keep)
+        shows = ["#show."]
+        for name, arity in HOST_SHOW:
+            args = [f"V{i}" for i in range(arity)]
+            shows.append(f"#show ({name},{','.join(args[:-1])}) : {name}({','.join(args)}).")
+        ast.parse_string("\n".join(shows), out.append)
     return tuple(out)
 
 

@@ -37,7 +37,7 @@ class Assessor:
         self.perception = Perception(self.config.gaze_accuracy_deg, consts["fixation_threshold"] / 100)
         self.memory = Memory(self.config.process_noise, self.config.measurement_noise)
         self.symbols = Symbols()
-        self.carried: list[clingo.Symbol] = []
+        self.carried: list[list[clingo.Symbol]] = []   # (view, fluent, value) of the previous frame
         self.previous_frame: int | None = None
         self.previous_t: float | None = None
         self.last: Assessment | None = None
@@ -97,8 +97,7 @@ class Assessor:
         self.carried = model.get("holds_at")
         known: set[str] = set()
         lanes: dict[str, int] = {}
-        for s in self.carried:
-            w, f, v, _ = s.arguments
+        for w, f, v in self.carried:
             if CONSTANTS[w] != "driver":
                 continue
             fluent = text(f)
@@ -107,8 +106,7 @@ class Assessor:
             elif fluent.startswith("on_lane("):
                 lanes[f.arguments[0].string] = f.arguments[1].number
         vehicles = {v.id: v for v in frame.vehicles}
-        for s in model.get("occurs_at"):
-            w, e, _ = s.arguments
+        for w, e in model.get("occurs_at"):
             if CONSTANTS[w] == "driver" and text(e).startswith("sense("):
                 v = vehicles[e.arguments[0].string]
                 self.memory.update(v.id, (v.position[0], v.position[1]), (v.velocities[0], v.velocities[1]),
@@ -123,7 +121,7 @@ class Assessor:
         """The state carried between frames, as plain data (no clingo symbols)."""
         m = self.memory
         return {
-            "road": self.road, "carried": [symbol_tree(s) for s in self.carried],
+            "road": self.road, "carried": [[symbol_tree(x) for x in fluent] for fluent in self.carried],
             "previous_frame": self.previous_frame, "previous_t": self.previous_t,
             "frames_seen": self.frames_seen, "last": self.last,
             "memory": (list(m.ids), [vars(x).copy() for x in m.meta], m.state.copy(), m.cov.copy(), m.time),
@@ -133,7 +131,7 @@ class Assessor:
     def restore(self, state: dict) -> None:
         from .memory import _Meta
         self.road = state["road"]
-        self.carried = [symbol_from_tree(t) for t in state["carried"]]
+        self.carried = [[symbol_from_tree(x) for x in fluent] for fluent in state["carried"]]
         self.previous_frame, self.previous_t = state["previous_frame"], state["previous_t"]
         self.frames_seen, self.last = state["frames_seen"], state["last"]
         ids, meta, st, cov, t = state["memory"]

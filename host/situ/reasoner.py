@@ -19,7 +19,7 @@ from clingodl import ClingoDLTheory
 
 from clingo import ast
 
-from .kb import rewritten_statements
+from .kb import HOST_SHOW, rewritten_statements
 
 BASE_ARGS = ["--heuristic=Domain", "--opt-mode=ignore", "--warn=none", "--models=1"]
 
@@ -28,15 +28,19 @@ class Late(Exception):
     """The frame's solve did not finish within its time budget."""
 
 
+TAGS = {clingo.Function(name): name for name, _ in HOST_SHOW}
+
+
 @dataclass
 class Model:
-    """The atoms of the answer set, by predicate name, and the DL assignment."""
-    atoms: dict[str, list[clingo.Symbol]]
+    """The shown atoms of the answer set, by predicate name, each as its argument list without the
+    frame (see kb.HOST_SHOW), and the DL assignment."""
+    atoms: dict[str, list[list[clingo.Symbol]]]
     assignment: dict[clingo.Symbol, int]
     timings: dict[str, float] = field(default_factory=dict)   # seconds per stage
     sizes: dict[str, int] = field(default_factory=dict)       # ground program size
 
-    def get(self, name: str) -> list[clingo.Symbol]:
+    def get(self, name: str) -> list[list[clingo.Symbol]]:
         return self.atoms.get(name, [])
 
 
@@ -71,9 +75,10 @@ class Reasoner:
         def on_model(m: clingo.Model) -> None:
             e0 = time.perf_counter()
             theory.on_model(m)
-            atoms: dict[str, list[clingo.Symbol]] = {}
+            atoms: dict[str, list[list[clingo.Symbol]]] = {}
             for s in m.symbols(shown=True):
-                atoms.setdefault(s.name, []).append(s)
+                args = s.arguments
+                atoms.setdefault(TAGS[args[0]], []).append(args[1:])
             assignment = dict(theory.assignment(m.thread_id))
             found.append(Model(atoms, assignment))
             extract[0] += time.perf_counter() - e0
