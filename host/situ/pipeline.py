@@ -68,7 +68,8 @@ class Assessor:
         t0 = time.perf_counter()
         fixations = self.perception.fixations(frame)
         self.memory.predict(frame.t)
-        facts = frame_symbols(frame, self.road, frame.index, self.previous_frame, self.memory.rows(),
+        remembered = self.memory.rows()
+        facts = frame_symbols(frame, self.road, frame.index, self.previous_frame, remembered,
                               fixations, self.carried, self.symbols)
         t1 = time.perf_counter()
         budget = None if self.config.budget_ms is None else self.config.budget_ms / 1000 - (t1 - t0)
@@ -79,7 +80,7 @@ class Assessor:
         t2 = time.perf_counter()
         dimensions = {v.id: (v.dimension[0], v.dimension[1]) for v in frame.vehicles}
         dimensions[frame.ego.id] = (frame.ego.dimension[0], frame.ego.dimension[1])
-        for row in self.memory.rows():
+        for row in remembered:
             dimensions.setdefault(row.id, (row.length, row.width))
         assessment = drain(model, frame.index, frame.t, frame.ego.id, dimensions)
         self._carry(model, frame)
