@@ -50,6 +50,8 @@ def test_projection_lists_the_gap_before_the_lane_change(handmade_assessments):
     before = handmade_assessments[54]["world"]["lane_changes"]
     assert {"from": -3, "to": -2, "location": {"kind": "gap", "rear": "v2", "front": "v3"},
             "target_position": before[0]["target_position"]} in before
+    # where the ego car would go: the difference-logic assignment of target(W,C,T)
+    assert all(isinstance(c["target_position"], float) for c in before)
     # no projection without the task (before the TOR) and after the task is done
     assert handmade_assessments[5]["world"]["lane_changes"] == []
     assert handmade_assessments[60]["world"]["lane_changes"] == []

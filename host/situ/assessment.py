@@ -187,6 +187,7 @@ def element_text(element: clingo.Symbol) -> str:
 
 def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tuple[float, float]]) -> Assessment:
     views = {"world": View(), "driver": View()}
+    frame_symbol = clingo.Number(frame)
     stations: dict[tuple[str, str], int] = {}
     for w, e, lane, x, y, v in model.get("at"):
         eid = e.string
@@ -227,7 +228,7 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
 
     for w, c in model.get("possible"):
         _, l1, l2, loc = c.arguments
-        target = model.assignment.get(clingo.Function("target", [w, c]))
+        target = model.assignment.get(clingo.Function("target", [w, c, frame_symbol]))
         views[CONSTANTS[w]].lane_changes.append(LaneChange(
             l1.number, l2.number, _location(loc), None if target is None else metres(target)))
 

@@ -6,7 +6,7 @@ be derived:
 
     % must: gap(world,gap("a","b"),1)
     % must_not: gap(world,gap("a","c"),1)
-    % dl: target(world,change_lane("ego",-3,-2,empty(-2))) = 60000
+    % dl: target(world,change_lane("ego",-3,-2,empty(-2)),1) = 60000
     % const: fixation_threshold=70
 
 The fixture is solved with kb/main.lp as the host solves (clingo-dl, domain

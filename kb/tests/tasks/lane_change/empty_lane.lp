@@ -11,4 +11,4 @@ row_first(-3,r("ego",sensed),1).
 % must: possible(world,change_lane("ego",-3,-2,empty(-2)),1)
 % must_not: candidate(world,change_lane("ego",-3,-4,empty(-4)),1)
 % must_not: candidate(world,change_lane("ego",-3,-1,empty(-1)),1)
-% dl: target(world,change_lane("ego",-3,-2,empty(-2))) = 17500
+% dl: target(world,change_lane("ego",-3,-2,empty(-2)),1) = 17500

@@ -15,4 +15,4 @@ row_first(-2,r("a",sensed),1). row_next(-2,r("a",sensed),r("b",sensed),1).
 % must: possible(world,change_lane("ego",-3,-2,gap("a","b")),1)
 % must_not: keep_speed(world,change_lane("ego",-3,-2,gap("a","b")),1)
 % must_not: candidate(world,change_lane("ego",-3,-1,empty(-1)),1)
-% dl: target(world,change_lane("ego",-3,-2,gap("a","b"))) = 16665
+% dl: target(world,change_lane("ego",-3,-2,gap("a","b")),1) = 16665

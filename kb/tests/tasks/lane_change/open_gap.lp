@@ -11,4 +11,4 @@ sensed("a",-2,6000,-480,2500,1). sensed("b",-2,30000,-480,2500,1).
 row_first(-2,r("a",sensed),1). row_next(-2,r("a",sensed),r("b",sensed),1).
 % must: possible(world,change_lane("ego",-3,-2,gap("a","b")),1)
 % must: keep_speed(world,change_lane("ego",-3,-2,gap("a","b")),1)
-% dl: target(world,change_lane("ego",-3,-2,gap("a","b"))) = 17500
+% dl: target(world,change_lane("ego",-3,-2,gap("a","b")),1) = 17500

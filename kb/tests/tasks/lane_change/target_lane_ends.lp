@@ -11,4 +11,4 @@ row_first(-3,r("ego",sensed),1).
 % must: candidate(world,change_lane("ego",-3,-2,empty(-2)),1)
 % must: possible(world,change_lane("ego",-3,-2,empty(-2)),1)
 % must_not: keep_speed(world,change_lane("ego",-3,-2,empty(-2)),1)
-% dl: target(world,change_lane("ego",-3,-2,empty(-2))) = 16150
+% dl: target(world,change_lane("ego",-3,-2,empty(-2)),1) = 16150
