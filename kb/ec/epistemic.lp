@@ -43,9 +43,9 @@ sense(E, T) :- fixation(E, P, D, T), P > fixation_threshold, D >= fixation_min_m
                sensed(E, _, _, _, _, T), not ego(E).
 
 occurs_at(driver, sense(E), T) :- sense(E, T).
-initiates(driver, sense(E), known(E), true)     :- occurs_at(driver, sense(E), _).
-initiates(driver, sense(E), perceived(E), true) :- occurs_at(driver, sense(E), _).
-initiates(driver, sense(E), last_sensed(E), Ms) :- occurs_at(driver, sense(E), T), clock(T, Ms).
+initiates(driver, sense(E), known(E), true, T)     :- occurs_at(driver, sense(E), T).
+initiates(driver, sense(E), perceived(E), true, T) :- occurs_at(driver, sense(E), T).
+initiates(driver, sense(E), last_sensed(E), Ms, T) :- occurs_at(driver, sense(E), T), clock(T, Ms).
 
 %*! forget(E)
 Event: the driver forgets E, not having fixated it for longer than retention_ms.
@@ -53,8 +53,8 @@ Event: the driver forgets E, not having fixated it for longer than retention_ms.
 forgets(E, T) :- was(driver, known(E), true, T), not sense(E, T),
                  was(driver, last_sensed(E), Ms0, T), clock(T, Ms), Ms - Ms0 > retention_ms.
 occurs_at(driver, forget(E), T) :- forgets(E, T).
-terminates(driver, forget(E), known(E))       :- occurs_at(driver, forget(E), _).
-terminates(driver, forget(E), last_sensed(E)) :- occurs_at(driver, forget(E), _).
+terminates(driver, forget(E), known(E), T)       :- occurs_at(driver, forget(E), T).
+terminates(driver, forget(E), last_sensed(E), T) :- occurs_at(driver, forget(E), T).
 
 %*! out_of_scope(E)
 Event: E has been perceived once but is neither sensed nor remembered any more, so the driver's record of it is dropped (keeps the carried state bounded on long drives).
@@ -65,7 +65,7 @@ E was in the driver's memory at the previous frame and is not forgotten at T.
 retained(E, T) :- was(driver, known(E), true, T), not forgets(E, T).
 occurs_at(driver, out_of_scope(E), T) :- was(driver, perceived(E), true, T), not sensed(E, _, _, _, _, T),
                                          not sense(E, T), not retained(E, T).
-terminates(driver, out_of_scope(E), perceived(E)) :- occurs_at(driver, out_of_scope(E), _).
+terminates(driver, out_of_scope(E), perceived(E), T) :- occurs_at(driver, out_of_scope(E), T).
 
 % What the driver observes of the ego vehicle and the HMI (obs/4 in the driver view).
 % The driver knows whether they or the automation drive (they switch it).

@@ -42,27 +42,27 @@ switch_off(W, F, T) :- status(F), obs(W, F, false, T), was(W, F, true, T).
 Event: the take-over chime starts (heard, in the driver view).
 *%
 occurs_at(W, audio_signal_start, T) :- switch_on(W, audio_signal, T).
-initiates(W, audio_signal_start, audio_signal, true) :- occurs_at(W, audio_signal_start, _).
+initiates(W, audio_signal_start, audio_signal, true, T) :- occurs_at(W, audio_signal_start, T).
 
 %*! audio_signal_end
 Event: the take-over chime stops.
 *%
 occurs_at(W, audio_signal_end, T) :- switch_off(W, audio_signal, T).
-initiates(W, audio_signal_end, audio_signal, false) :- occurs_at(W, audio_signal_end, _).
+initiates(W, audio_signal_end, audio_signal, false, T) :- occurs_at(W, audio_signal_end, T).
 
 %*! takeover_request_start
 Event: the vehicle requests the driver to take over (in the driver view: the driver learns of it). Starts the task of building situation awareness.
 *%
 occurs_at(W, takeover_request_start, T) :- switch_on(W, takeover_request, T).
-initiates(W, takeover_request_start, takeover_request, true) :- occurs_at(W, takeover_request_start, _).
-initiates(W, takeover_request_start, curr_task(build_sit_aware), true) :-
+initiates(W, takeover_request_start, takeover_request, true, T) :- occurs_at(W, takeover_request_start, T).
+initiates(W, takeover_request_start, curr_task(build_sit_aware), true, T) :-
     occurs_at(W, takeover_request_start, T), not obs(W, automation, false, T).
 
 %*! takeover_request_end
 Event: the take-over request is withdrawn or over.
 *%
 occurs_at(W, takeover_request_end, T) :- switch_off(W, takeover_request, T).
-initiates(W, takeover_request_end, takeover_request, false) :- occurs_at(W, takeover_request_end, _).
+initiates(W, takeover_request_end, takeover_request, false, T) :- occurs_at(W, takeover_request_end, T).
 
 % A take-over request is active in view W at T (known before, or starting now).
 tor_active(W, T) :- was(W, takeover_request, true, T).
@@ -72,17 +72,17 @@ tor_active(W, T) :- obs(W, takeover_request, true, T).
 Event: the driver takes over control: the fluent automation was true and the sensed automation state is false. Initiates curr_task(change_lane) (when a take-over was requested), terminates automation and curr_task(build_sit_aware).
 *%
 occurs_at(W, takeover_manual, T) :- was(W, automation, true, T), obs(W, automation, false, T).
-initiates(W, takeover_manual, automation, false) :- occurs_at(W, takeover_manual, _).
-initiates(W, takeover_manual, curr_task(change_lane), true) :- occurs_at(W, takeover_manual, T), tor_active(W, T).
-terminates(W, takeover_manual, curr_task(build_sit_aware)) :- occurs_at(W, takeover_manual, _).
+initiates(W, takeover_manual, automation, false, T) :- occurs_at(W, takeover_manual, T).
+initiates(W, takeover_manual, curr_task(change_lane), true, T) :- occurs_at(W, takeover_manual, T), tor_active(W, T).
+terminates(W, takeover_manual, curr_task(build_sit_aware), T) :- occurs_at(W, takeover_manual, T).
 
 %*! takeover_automation
 Event: the automation takes over control again. Ends the take-over tasks.
 *%
 occurs_at(W, takeover_automation, T) :- was(W, automation, false, T), obs(W, automation, true, T).
-initiates(W, takeover_automation, automation, true) :- occurs_at(W, takeover_automation, _).
-terminates(W, takeover_automation, curr_task(change_lane))     :- occurs_at(W, takeover_automation, _).
-terminates(W, takeover_automation, curr_task(build_sit_aware)) :- occurs_at(W, takeover_automation, _).
+initiates(W, takeover_automation, automation, true, T) :- occurs_at(W, takeover_automation, T).
+terminates(W, takeover_automation, curr_task(change_lane), T)     :- occurs_at(W, takeover_automation, T).
+terminates(W, takeover_automation, curr_task(build_sit_aware), T) :- occurs_at(W, takeover_automation, T).
 
 % ---------------------------------------------------------------------------
 % on_lane(E,L) and the lane-change event of any entity.
@@ -92,23 +92,23 @@ Event: E enters the view (first sensed, or perceived again after being forgotten
 *%
 on_some_lane(W, E, T) :- was(W, on_lane(E,_), true, T).
 occurs_at(W, appear(E), T) :- lane_of(W, E, _, T), not on_some_lane(W, E, T).
-initiates(W, appear(E), on_lane(E,L), true) :- occurs_at(W, appear(E), T), lane_of(W, E, L, T).
+initiates(W, appear(E), on_lane(E,L), true, T) :- occurs_at(W, appear(E), T), lane_of(W, E, L, T).
 
 %*! leave(E)
 Event: E leaves the view (out of sensor range, or forgotten by the driver). Ends on_lane.
 *%
 occurs_at(W, leave(E), T) :- on_some_lane(W, E, T), view(W), not lane_of(W, E, _, T).
-terminates(W, leave(E), on_lane(E,L)) :- occurs_at(W, leave(E), T), was(W, on_lane(E,L), true, T).
+terminates(W, leave(E), on_lane(E,L), T) :- occurs_at(W, leave(E), T), was(W, on_lane(E,L), true, T).
 
 %*! change_lane(E,L1,L2,Loc)
 Event: entity E changed from lane L1 to lane L2 into the location Loc: gap(A,B) between two vehicles, behind(B) (behind the rearmost vehicle B), ahead(A) (ahead of the frontmost vehicle A) or empty(L2). In the driver view it is seen only when the driver looks at E again.
 *%
 lane_switch(W, E, L1, L2, T) :- was(W, on_lane(E,L1), true, T), lane_of(W, E, L2, T), L1 != L2.
 occurs_at(W, change_lane(E,L1,L2,Loc), T) :- lane_switch(W, E, L1, L2, T), moved_into(W, E, L2, Loc, T).
-initiates(W, change_lane(E,L1,L2,Loc), on_lane(E,L2), true) :- occurs_at(W, change_lane(E,L1,L2,Loc), _).
-terminates(W, change_lane(E,L1,L2,Loc), on_lane(E,L1))      :- occurs_at(W, change_lane(E,L1,L2,Loc), _).
+initiates(W, change_lane(E,L1,L2,Loc), on_lane(E,L2), true, T) :- occurs_at(W, change_lane(E,L1,L2,Loc), T).
+terminates(W, change_lane(E,L1,L2,Loc), on_lane(E,L1), T)      :- occurs_at(W, change_lane(E,L1,L2,Loc), T).
 % The ego vehicle's own lane change completes the lane-change task.
-terminates(W, change_lane(E,L1,L2,Loc), curr_task(change_lane)) :- occurs_at(W, change_lane(E,L1,L2,Loc), _), ego(E).
+terminates(W, change_lane(E,L1,L2,Loc), curr_task(change_lane), T) :- occurs_at(W, change_lane(E,L1,L2,Loc), T), ego(E).
 
 % The location a lane-changing entity moved into: its new neighbours on the new lane.
 has_behind(W, E, T) :- lane_switch(W, E, _, _, T), next(W, _, E, T).

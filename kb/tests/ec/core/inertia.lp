@@ -8,10 +8,12 @@ was(world,g,true,1).
 was(world,speed_class,slow,1).
 was(world,r,true,1).
 occurs_at(world,e1,1). occurs_at(world,e2,1). occurs_at(world,e3,1).
-terminates(world,e1,g).
-initiates(world,e2,h,true).
-initiates(world,e2,k,true). terminates(world,e3,k).
-initiates(world,e3,speed_class,fast).
+terminates(world,e1,g,1).
+initiates(world,e2,h,true,1).
+initiates(world,e2,k,true,1). terminates(world,e3,k,1).
+initiates(world,e3,speed_class,fast,1).
+% an effect declared for another frame does not apply at 1
+initiates(world,e1,f,false,2).
 releases(world,r,1).
 % must: holds_at(world,f,true,1)
 % must: holds_at(world,h,true,1)
@@ -21,4 +23,5 @@ releases(world,r,1).
 % must_not: holds_at(world,g,true,1)
 % must_not: holds_at(world,speed_class,slow,1)
 % must_not: holds_at(world,r,true,1)
+% must_not: holds_at(world,f,false,1)
 % must_not: first_frame(1)
