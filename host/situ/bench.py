@@ -126,6 +126,9 @@ def soak(frames: int = 100_000, vehicles: int = 20, seed: int = 1, recycle_every
     return {"frames": n, "rss_mb": rss, "growth": rss[n] / base - 1.0, "seconds": time.perf_counter() - t0}
 
 
+WARM_UP = 5    # frames left out of the medians (imports, caches)
+
+
 def _frames(records: list[dict]):
     road = parse_road(records[0])
     out, previous = [], None
@@ -150,13 +153,16 @@ def run_pipeline(road: Road, frames, config: Config) -> dict:
         per_frame.append(time.perf_counter() - t0)
         for k in stages:
             stages[k].append(assessor.timings[k])
-    warm = per_frame[5:] or per_frame
+    warm = per_frame[WARM_UP:] or per_frame
     median = statistics.median(warm)
+    reasoner = [g + s for g, s in zip(stages["ground"][WARM_UP:], stages["solve"][WARM_UP:])] or [0.0]
     return {
+        "per_frame_ms": [x * 1000 for x in per_frame],
         "median_ms": median * 1000,
+        "reasoner_ms": statistics.median(reasoner) * 1000,
         "p95_ms": _percentile(warm, 0.95) * 1000,
         "fps": 1.0 / median,
-        "stages_ms": {k: statistics.median(v[5:] or v) * 1000 for k, v in stages.items()},
+        "stages_ms": {k: statistics.median(v[WARM_UP:] or v) * 1000 for k, v in stages.items()},
         "ground_atoms": assessor.sizes.get("atoms"),
         "ground_rules": assessor.sizes.get("rules"),
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
@@ -199,7 +205,7 @@ def run_baseline(road: Road, frames) -> dict:
         memory.retain(known)
         previous = frame.index
         per_frame.append(time.perf_counter() - t0)
-    warm = per_frame[2:] or per_frame
+    warm = per_frame[WARM_UP:] or per_frame
     return {"median_ms": statistics.median(warm) * 1000, "fps": 1.0 / statistics.median(warm)}
 
 
@@ -240,10 +246,13 @@ def bench(counts=(20, 50, 100, 200, 400), frames: int = 200, baseline_frames: in
     for n in counts:
         road, fs = _frames(scene_records(n, frames, seed))
         row = {"vehicles": n, "frames": len(fs), **run_pipeline(road, fs, Config())}
+        per_frame = row.pop("per_frame_ms")
         if baseline:
+            # side by side on the same frames: the pipeline's median over the baseline's frames
             base = run_baseline(road, fs[:baseline_frames])
+            same = statistics.median(per_frame[WARM_UP:baseline_frames] or per_frame)
             row["baseline_median_ms"] = base["median_ms"]
-            row["speedup_vs_baseline"] = base["median_ms"] / row["median_ms"]
+            row["speedup_vs_baseline"] = base["median_ms"] / same
         if cli:
             floor = run_cli_floor(road, fs)
             row["cli_median_ms"] = floor["median_ms"] if floor else None
@@ -279,4 +288,9 @@ def summary(results: list[dict]) -> str:
                      f"{100 * host / r['median_ms']:.0f}% of a frame (target <= 30%)")
     if 200 in by:
         lines.append(f"200 vehicles: {by[200]['fps']:.0f} frames/s (target >= 30)")
+    for n in (20, 200):
+        if n in by:
+            lines.append(f"{n} vehicles: grounding and solving alone take {by[n]['reasoner_ms']:.1f} ms: at most "
+                         f"{1000 / by[n]['reasoner_ms']:.0f} frames/s with no host work at all "
+                         f"(see benchmarks/grounding_floor.py)")
     return "\n".join(lines)
