@@ -5,7 +5,9 @@ it (about 80 bytes each). Every frame brings new symbols (positions, frame
 numbers), so one process assessing a long drive grows without bound: about
 0.1 MB per frame at 20 vehicles. IsolatedAssessor keeps clingo out of the
 calling process: a child process assesses the frames, and every
-`recycle_every` frames its state (the carried fluents, the Kalman memory, the
+`recycle_every` frames, or as soon as the child's resident memory passes
+`max_rss_mb` (big scenes intern more symbols per frame: about 1.2 MB per frame
+at 200 vehicles), its state (the carried fluents, the Kalman memory, the
 perception's dwell times; plain data, see Assessor.snapshot) is handed to a
 fresh child and the old one exits, taking its symbols with it.
 """
@@ -13,10 +15,17 @@ fresh child and the old one exits, taking its symbols with it.
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
 import traceback
 
 from .config import Config
 from .frame import FrameError
+
+
+def resident_mb() -> float:
+    """This process's resident set size now (Linux /proc), in MB."""
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
 
 
 def _serve(conn, config: Config, source: str, state) -> None:
@@ -32,7 +41,8 @@ def _serve(conn, config: Config, source: str, state) -> None:
             return
         if kind == "feed":
             try:
-                conn.send(("ok", assessor.feed(payload)))
+                result = assessor.feed(payload)
+                conn.send(("ok", (result, resident_mb())))
             except FrameError as err:
                 conn.send(("frame_error", err))
             except Exception:  # reported in the parent with the child's traceback
@@ -48,12 +58,17 @@ def _serve(conn, config: Config, source: str, state) -> None:
 
 
 class IsolatedAssessor:
-    """Like Assessor.feed, with the work done in a child process recycled every `recycle_every` frames."""
+    """Like Assessor.feed, with the work done in a child process recycled every `recycle_every` frames
+    or when its resident memory passes `max_rss_mb` (None: no limit)."""
 
-    def __init__(self, config: Config | None = None, source: str = "<input>", recycle_every: int = 5000):
+    def __init__(self, config: Config | None = None, source: str = "<input>", recycle_every: int = 5000,
+                 max_rss_mb: float | None = 1024.0):
         self.config = config or Config()
         self.source = source
         self.recycle_every = recycle_every
+        self.max_rss_mb = max_rss_mb
+        self.child_rss_mb = 0.0       # the child's resident memory after the last frame
+        self.recycles = 0
         self._context = mp.get_context("spawn")
         self._since = 0
         self._start(None)
@@ -75,9 +90,10 @@ class IsolatedAssessor:
         return value
 
     def feed(self, record: dict):
-        if self._since >= self.recycle_every:
+        over_memory = self.max_rss_mb is not None and self.child_rss_mb > self.max_rss_mb
+        if self._since >= self.recycle_every or (over_memory and self._since):
             self.recycle()
-        result = self._call("feed", record)
+        result, self.child_rss_mb = self._call("feed", record)
         if result is not None:
             self._since += 1
         return result
@@ -88,6 +104,8 @@ class IsolatedAssessor:
         self._stop()
         self._start(state)
         self._since = 0
+        self.child_rss_mb = 0.0
+        self.recycles += 1
 
     def _stop(self) -> None:
         try:

@@ -171,15 +171,17 @@ def symbol_from_tree(tree) -> clingo.Symbol:
 
 
 def assess_records(records: Iterable[dict], *, source: str = "<input>", config: Config | None = None,
-                   skip_bad: bool = False, on_skip=None, recycle_every: int | None = None) -> Iterator[Assessment]:
+                   skip_bad: bool = False, on_skip=None, recycle_every: int | None = None,
+                   max_rss_mb: float | None = 1024.0) -> Iterator[Assessment]:
     """Assess a stream of records. With skip_bad, bad frames are reported to on_skip(error) and skipped.
 
     With recycle_every, the assessor runs in a child process that is replaced (its state handed
     over) every that many frames: clingo never frees a symbol, so a long run in one process grows
-    by the symbols of every frame (see isolated.py)."""
+    by the symbols of every frame (see isolated.py). The child is also replaced as soon as its
+    resident memory passes max_rss_mb."""
     if recycle_every:
         from .isolated import IsolatedAssessor
-        assessor = IsolatedAssessor(config=config, source=source, recycle_every=recycle_every)
+        assessor = IsolatedAssessor(config=config, source=source, recycle_every=recycle_every, max_rss_mb=max_rss_mb)
     else:
         assessor = Assessor(config=config, source=source)
     try:

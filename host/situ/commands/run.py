@@ -21,6 +21,9 @@ def register(sub) -> None:
     p.add_argument("--recycle-every", type=int, default=1000, metavar="FRAMES",
                    help="assess in a child process replaced every FRAMES frames, so memory stays flat on "
                         "long recordings (clingo never frees a symbol); 0: in this process")
+    p.add_argument("--max-rss-mb", type=float, default=1024.0, metavar="MB",
+                   help="also replace the child process as soon as its resident memory passes MB "
+                        "(big scenes intern ~1.2 MB of symbols per frame at 200 vehicles)")
     p.set_defaults(func=run)
 
 
@@ -83,7 +86,8 @@ def run(args) -> int:
     try:
         for assessment in assess_records(tap, source=args.recording, config=config,
                                          skip_bad=args.skip_bad, on_skip=on_skip,
-                                         recycle_every=args.recycle_every or None):
+                                         recycle_every=args.recycle_every or None,
+                                         max_rss_mb=args.max_rss_mb):
             out.write(assessment.to_json() + "\n")
             out.flush()   # a later bad frame loses nothing already computed
             for sink in sinks:
