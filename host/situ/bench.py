@@ -144,9 +144,22 @@ def _percentile(values: list[float], q: float) -> float:
     return values[min(len(values) - 1, int(round(q * (len(values) - 1))))]
 
 
-def run_pipeline(road: Road, frames, config: Config) -> dict:
+CLI_FRAMES = range(10, 15)   # the frames whose programs the clingo command line solves again
+
+
+def run_pipeline(road: Road, frames, config: Config, capture: list | None = None) -> dict:
+    """The full pipeline frame by frame; with `capture`, the facts of CLI_FRAMES are appended to it."""
     assessor = Assessor(config=config, road=road, statistics=True)
     per_frame, stages = [], {"host_before": [], "ground": [], "solve": [], "drain": []}
+    if capture is not None:
+        solve = assessor.reasoner.solve
+
+        def capturing(facts, budget=None):
+            if len(per_frame) in CLI_FRAMES:
+                capture.append(list(facts))
+            return solve(facts, budget)
+
+        assessor.reasoner.solve = capturing
     for frame in frames:
         t0 = time.perf_counter()
         assessor.step(frame)
@@ -209,23 +222,11 @@ def run_baseline(road: Road, frames) -> dict:
     return {"median_ms": statistics.median(warm) * 1000, "fps": 1.0 / statistics.median(warm)}
 
 
-def run_cli_floor(road: Road, frames, samples: int = 5) -> dict | None:
+def run_cli_floor(programs: list[list]) -> dict | None:
     """The clingo-dl command line alone on the same frame programs (its own reported solving time)."""
-
-    assessor = Assessor(road=road)
-    captured = []
-    solve = assessor.reasoner.solve
-
-    def capture(facts, budget=None):
-        captured.append(list(facts))
-        return solve(facts, budget)
-
-    assessor.reasoner.solve = capture
-    for frame in frames[: 10 + samples]:
-        assessor.step(frame)
     times = []
     with tempfile.TemporaryDirectory() as tmp:
-        for k, facts in enumerate(captured[10:]):
+        for k, facts in enumerate(programs):
             path = Path(tmp) / f"frame{k}.lp"
             path.write_text("".join(f"{s}.\n" for s in facts), encoding="utf-8")
             out = subprocess.run([sys.executable, "-m", "clingodl", str(main_file()), str(path),
@@ -245,7 +246,8 @@ def bench(counts=(20, 50, 100, 200, 400), frames: int = 200, baseline_frames: in
     results = []
     for n in counts:
         road, fs = _frames(scene_records(n, frames, seed))
-        row = {"vehicles": n, "frames": len(fs), **run_pipeline(road, fs, Config())}
+        programs: list = []
+        row = {"vehicles": n, "frames": len(fs), **run_pipeline(road, fs, Config(), capture=programs if cli else None)}
         per_frame = row.pop("per_frame_ms")
         if baseline:
             # side by side on the same frames: the pipeline's median over the baseline's frames
@@ -254,7 +256,7 @@ def bench(counts=(20, 50, 100, 200, 400), frames: int = 200, baseline_frames: in
             row["baseline_median_ms"] = base["median_ms"]
             row["speedup_vs_baseline"] = base["median_ms"] / same
         if cli:
-            floor = run_cli_floor(road, fs)
+            floor = run_cli_floor(programs)
             row["cli_median_ms"] = floor["median_ms"] if floor else None
         results.append(row)
         print(_line(row), file=sys.stderr, flush=True)
