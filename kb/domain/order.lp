@@ -2,7 +2,7 @@
 % domain/order.lp -- who follows whom on a lane, in each view.
 %
 % Input : row_next/4, row_first/3 (the host's station order of the candidate
-%         rows of each lane), in_view/3, row/7 (domain/scene.lp).
+%         rows of each lane), in_view/3 (domain/scene.lp).
 % Output: next/4, first/4, last/4.
 %
 % The host lists the candidate rows of a lane in station order once; here each
@@ -25,12 +25,12 @@ next_row(W, A, B, T) :- walk(W, A, B, T), in_view(W, B, T).
 %*! next(W,A,B,T)
 In view W, B is the entity directly ahead of A on their lane (nothing in between in that view).
 *%
-next(W, A, B, T) :- next_row(W, RA, RB, T), row(RA, A, _, _, _, _, T), row(RB, B, _, _, _, _, T).
+next(W, A, B, T) :- next_row(W, r(A,_), r(B,_), T).
 
 %*! first(W,L,E,T)
 E is the rearmost entity of lane L in view W.
 *%
-first(W, L, E, T) :- walk_start(W, L, R, T), in_view(W, R, T), row(R, E, _, _, _, _, T).
+first(W, L, E, T) :- walk_start(W, L, r(E,K), T), in_view(W, r(E,K), T).
 
 %*! last(W,L,E,T)
 E is the frontmost entity of lane L in view W.

@@ -3,7 +3,7 @@
 %
 % Input : sensed/6, predicted/6, dimension/3, ego/1,
 %         sense/2 and retained/2 (ec/epistemic.lp).
-% Output: view/1, in_view/3, row/7, at/7, front/4, rear/4, vehicle/3, lane_of/4.
+% Output: view/1, in_view/3, at/7, front/4, rear/4, vehicle/3, lane_of/4.
 %
 % Every entity position comes from a candidate row: r(E,sensed) (the sensors'
 % ground truth) or r(E,predicted) (the driver's memory, extrapolated by the
@@ -23,14 +23,11 @@ in_view(driver, r(E,sensed), T)    :- sensed(E, _, _, _, _, T), ego(E).
 in_view(driver, r(E,sensed), T)    :- sensed(E, _, _, _, _, T), sense(E, T).
 in_view(driver, r(E,predicted), T) :- predicted(E, _, _, _, _, T), retained(E, T), not sense(E, T).
 
-% The row's data: lane, centre station, lateral offset, speed.
-row(r(E,sensed),    E, L, X, Y, V, T) :- sensed(E, L, X, Y, V, T).
-row(r(E,predicted), E, L, X, Y, V, T) :- predicted(E, L, X, Y, V, T).
-
 %*! at(W,E,L,X,Y,V,T)
-In view W at frame T entity E is on lane L at centre station X, lateral offset Y (cm), with speed V (cm/s).
+In view W at frame T entity E is on lane L at centre station X, lateral offset Y (cm), with speed V (cm/s): the data of its row in the view.
 *%
-at(W, E, L, X, Y, V, T) :- in_view(W, R, T), row(R, E, L, X, Y, V, T).
+at(W, E, L, X, Y, V, T) :- in_view(W, r(E,sensed), T), sensed(E, L, X, Y, V, T).
+at(W, E, L, X, Y, V, T) :- in_view(W, r(E,predicted), T), predicted(E, L, X, Y, V, T).
 
 %*! front(W,E,S,T)
 The front bumper of E is at station S in view W.
