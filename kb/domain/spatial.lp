@@ -21,15 +21,16 @@ rel_lane(W, E, right, T) :- vehicle(W, E, T), ego(Ego), lane_of(W, E, L, T), lan
 
 % Counting along each lane, once forward (vehicles ahead of the ego) and once
 % backward (vehicles behind it): linear in the vehicles of the lane.
-ahead_flag(W, E, 1, T) :- rel_long(W, E, ahead, T).
-ahead_flag(W, E, 0, T) :- at(W, E, _, _, _, _, T), not rel_long(W, E, ahead, T).
-behind_flag(W, E, 1, T) :- rel_long(W, E, behind, T).
-behind_flag(W, E, 0, T) :- at(W, E, _, _, _, _, T), not rel_long(W, E, behind, T).
-
-ahead_count(W, E, N, T)  :- first(W, _, E, T), ahead_flag(W, E, N, T).
-ahead_count(W, B, N+K, T) :- ahead_count(W, A, N, T), next(W, A, B, T), ahead_flag(W, B, K, T).
-behind_count(W, E, N, T)  :- last(W, _, E, T), behind_flag(W, E, N, T).
-behind_count(W, A, N+K, T) :- behind_count(W, B, N, T), next(W, A, B, T), behind_flag(W, A, K, T).
+% ahead_count(W,E,N,T): N vehicles ahead of the ego from the rear of E's lane up to E.
+ahead_count(W, E, 1, T)   :- first(W, _, E, T), rel_long(W, E, ahead, T).
+ahead_count(W, E, 0, T)   :- first(W, _, E, T), not rel_long(W, E, ahead, T).
+ahead_count(W, B, N+1, T) :- ahead_count(W, A, N, T), next(W, A, B, T), rel_long(W, B, ahead, T).
+ahead_count(W, B, N, T)   :- ahead_count(W, A, N, T), next(W, A, B, T), not rel_long(W, B, ahead, T).
+% behind_count(W,E,N,T): N vehicles behind the ego from the front of E's lane back to E.
+behind_count(W, E, 1, T)   :- last(W, _, E, T), rel_long(W, E, behind, T).
+behind_count(W, E, 0, T)   :- last(W, _, E, T), not rel_long(W, E, behind, T).
+behind_count(W, A, N+1, T) :- behind_count(W, B, N, T), next(W, A, B, T), rel_long(W, A, behind, T).
+behind_count(W, A, N, T)   :- behind_count(W, B, N, T), next(W, A, B, T), not rel_long(W, A, behind, T).
 
 %*! rel_order(W,E,N,T)
 N = 1 + the number of vehicles between E and the ego vehicle on E's lane, counted on E's side (ahead or behind). Overlapping vehicles have no order.
