@@ -4,7 +4,7 @@
 %
 % Input : holds_at/4 (the current task), lane_of/4, at/7, adjacent/2,
 %         free/4, free_from/4, free_to/4 (domain/free_space.lp), dimension/3, ego/1.
-% Output: reach/4, candidate/3, possible/3, keep_speed/3, and the
+% Output: target_lane/3, reach/4, candidate/3, possible/3, keep_speed/3, and the
 %         difference-logic variables target(W,C,T) (the ego's centre station at
 %         the horizon, cm) for every possible lane change C at frame T.
 %
@@ -59,8 +59,15 @@ In view W the current task calls for a lane change.
 lane_change_task(W, T) :- holds_at(W, curr_task(change_lane), true, T).
 lane_change_task(W, T) :- holds_at(W, curr_task(build_sit_aware), true, T).
 
-% Projected centre stations at the horizon (constant velocity).
-projected(W, E, X + V * lc_horizon_ms / 1000, T) :- at(W, E, _, X, _, V, T), lane_change_task(W, T).
+%*! target_lane(W,L,T)
+Lane L is next to the ego's lane while the task of view W calls for a lane change: the lanes whose free locations are candidates.
+*%
+target_lane(W, L2, T) :- lane_change_task(W, T), ego(Ego), lane_of(W, Ego, L1, T), adjacent(L1, L2).
+
+% Projected centre stations at the horizon (constant velocity): the ego car and
+% the vehicles on the target lanes (the only ones that bound a candidate).
+projected(W, E, X + V * lc_horizon_ms / 1000, T) :- at(W, E, _, X, _, V, T), lane_change_task(W, T), ego(E).
+projected(W, E, X + V * lc_horizon_ms / 1000, T) :- at(W, E, L, X, _, V, T), target_lane(W, L, T).
 
 %*! reach(W,Lo,Hi,T)
 The ego car's centre can be between Lo and Hi (cm) at the horizon, from braking to accelerating comfortably.
@@ -69,20 +76,21 @@ reach(W, P - lc_max_decel * (lc_horizon_ms * lc_horizon_ms / 1000) / 2000,   % c
          P + lc_max_accel * (lc_horizon_ms * lc_horizon_ms / 1000) / 2000, T) :-
     ego(Ego), projected(W, Ego, P, T).
 
-% A free location plainly out of reach is no candidate: the vehicle behind it
-% will be ahead of the reach, or the vehicle ahead of it behind the reach.
-lag_of(W, gap(A,B), A, T)   :- free(W, _, gap(A,B), T).
-lag_of(W, ahead(A), A, T)   :- free(W, _, ahead(A), T).
-lead_of(W, gap(A,B), B, T)  :- free(W, _, gap(A,B), T).
-lead_of(W, behind(B), B, T) :- free(W, _, behind(B), T).
+% A free location on a target lane plainly out of reach is no candidate: the
+% vehicle behind it will be ahead of the reach, or the vehicle ahead of it
+% behind the reach.
+lag_of(W, gap(A,B), A, T)   :- free(W, L, gap(A,B), T), target_lane(W, L, T).
+lag_of(W, ahead(A), A, T)   :- free(W, L, ahead(A), T), target_lane(W, L, T).
+lead_of(W, gap(A,B), B, T)  :- free(W, L, gap(A,B), T), target_lane(W, L, T).
+lead_of(W, behind(B), B, T) :- free(W, L, behind(B), T), target_lane(W, L, T).
 out_of_reach(W, Loc, T) :- reach(W, _, Hi, T), lag_of(W, Loc, A, T), projected(W, A, P, T), P > Hi.
 out_of_reach(W, Loc, T) :- reach(W, Lo, _, T), lead_of(W, Loc, B, T), projected(W, B, P, T), P < Lo.
 
 %*! candidate(W,C,T)
 C = change_lane(Ego,L1,L2,Loc) is a lane change to anticipate in view W: the task calls for it, L2 is next to the ego lane and Loc a free location on it not plainly out of reach.
 *%
-candidate(W, change_lane(Ego,L1,L2,Loc), T) :- lane_change_task(W, T), ego(Ego),
-    lane_of(W, Ego, L1, T), adjacent(L1, L2), free(W, L2, Loc, T), not out_of_reach(W, Loc, T).
+candidate(W, change_lane(Ego,L1,L2,Loc), T) :- target_lane(W, L2, T), ego(Ego),
+    lane_of(W, Ego, L1, T), free(W, L2, Loc, T), not out_of_reach(W, Loc, T).
 
 % The vehicles that bound a candidate: lag (behind the location) and lead (ahead of it).
 lag(W, change_lane(E,L1,L2,gap(A,B)), A, T)  :- candidate(W, change_lane(E,L1,L2,gap(A,B)), T).
