@@ -8,6 +8,7 @@ program text.
 
 from __future__ import annotations
 
+import itertools
 import os
 import re
 from functools import lru_cache
@@ -35,13 +36,49 @@ HOST_SHOW = [("at", 7), ("rel_long", 4), ("rel_lane", 4), ("rel_order", 4), ("ga
 _SHOWS = (ast.ASTType.ShowSignature, ast.ASTType.ShowTerm)
 
 
+class _NameAnonymous(ast.Transformer):
+    """Gives each anonymous variable `_` of a literal its own name (_Anon0, _Anon1, ...)."""
+
+    def __init__(self) -> None:
+        self.count = itertools.count()
+
+    def visit_Variable(self, variable: ast.AST) -> ast.AST:
+        if variable.name != "_":
+            return variable
+        return ast.Variable(variable.location, f"_Anon{next(self.count)}")
+
+
+def name_anonymous_variables(statement: ast.AST) -> ast.AST:
+    """The statement with the anonymous variables of its positive body atoms named.
+
+    gringo projects an atom with an anonymous variable, e.g. next(W,E,_,T), into
+    an auxiliary predicate it computes in full, for every such pattern in the
+    program, even when the rest of the body matches nothing; a named variable
+    is just bound. Same answer sets (a `_` in a positive atom is existentially
+    quantified either way; those in negative literals and aggregates stay),
+    13-19% less grounding on the benchmark's frames (see benchmarks/RESULTS.md)."""
+    body = getattr(statement, "body", None)
+    if not body or statement.ast_type not in _RULE_LIKE:
+        return statement
+    rename = _NameAnonymous()
+    named = [rename(lit) if (lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.NoSign
+                             and lit.atom.ast_type == ast.ASTType.SymbolicAtom) else lit
+             for lit in body]
+    return statement.update(body=named)
+
+
+_RULE_LIKE = (ast.ASTType.Rule, ast.ASTType.ShowTerm, ast.ASTType.Heuristic, ast.ASTType.Minimize)
+
+
 @lru_cache(maxsize=8)
-def rewritten_statements(path: str | None = None, host_show: bool = False) -> tuple[ast.AST, ...]:
+def rewritten_statements(path: str | None = None, host_show: bool = False,
+                         name_anonymous: bool = True) -> tuple[ast.AST, ...]:
     """The KB (main.lp and its includes, or any .lp file) parsed and rewritten for clingo-dl.
 
     Adding these statements to a Control with a ProgramBuilder costs a fifth
     of parsing the text again. With host_show, the KB's #show statements give
-    way to HOST_SHOW."""
+    way to HOST_SHOW. With name_anonymous (the default), the anonymous
+    variables of positive body atoms are named (see name_anonymous_variables)."""
     theory = ClingoDLTheory()
     out: list[ast.AST] = []
 
@@ -50,7 +87,7 @@ def rewritten_statements(path: str | None = None, host_show: bool = False) -> tu
             return
         if host_show and stm.ast_type in _SHOWS:
             return
-        out.append(stm)
+        out.append(name_anonymous_variables(stm) if name_anonymous else stm)
 
     ast.parse_files([str(path or main_file())], lambda stm: theory.rewrite_ast(stm, keep))
     if host_show:
@@ -62,9 +99,9 @@ def rewritten_statements(path: str | None = None, host_show: bool = False) -> tu
     return tuple(out)
 
 
-def rewritten_program(path: str | None = None, host_show: bool = False) -> str:
+def rewritten_program(path: str | None = None, host_show: bool = False, name_anonymous: bool = True) -> str:
     """The same as program text (for tests and the command line)."""
-    return "\n".join(str(s) for s in rewritten_statements(path, host_show)) + "\n"
+    return "\n".join(str(s) for s in rewritten_statements(path, host_show, name_anonymous)) + "\n"
 
 
 _CONST = re.compile(r"^\s*#const\s+([a-z][A-Za-z0-9_]*)\s*=\s*(-?\d+)\s*\.", re.M)

@@ -50,12 +50,12 @@ def expectations(path: Path):
     return must, must_not, dl, consts
 
 
-def solve(path: Path, consts: list[str]):
+def solve(path: Path, consts: list[str], name_anonymous: bool = True):
     theory = ClingoDLTheory()
     args = BASE_ARGS + [a for c in consts for a in ("-c", c)]
     ctl = clingo.Control(args)
     theory.register(ctl)
-    ctl.add("base", [], rewritten_program())
+    ctl.add("base", [], rewritten_program(name_anonymous=name_anonymous))
     ctl.load(str(path))
     ctl.ground([("base", [])])
     theory.prepare(ctl)
@@ -103,3 +103,11 @@ def test_fixture(path: Path):
     for term, value in dl:
         assert term in assignment, f"no difference-logic value for {term}"
         assert assignment[term] == value, f"{term} = {assignment[term]}, expected {value}"
+
+
+@pytest.mark.parametrize("path", FIXTURES, ids=[str(p.relative_to(HERE)) for p in FIXTURES])
+def test_named_anonymous_variables_change_nothing(path: Path):
+    """The host names the anonymous variables of positive body atoms (kb.name_anonymous_variables):
+    the KB as written derives the same atoms and difference-logic values."""
+    consts = expectations(path)[3]
+    assert solve(path, consts, name_anonymous=False) == solve(path, consts)
