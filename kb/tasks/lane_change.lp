@@ -4,7 +4,7 @@
 %
 % Input : holds_at/4 (the current task), lane_of/4, at/7, adjacent/2,
 %         free/4, free_from/4, free_to/4 (domain/free_space.lp), dimension/3, ego/1.
-% Output: target_lane/3, reach/4, candidate/3, possible/3, keep_speed/3, and the
+% Output: target_lane/3, reach/4, candidate/3, possible/3, keep_speed/3, dl_bound/5, and the
 %         difference-logic variables target(W,C,T) (the ego's centre station at
 %         the horizon, cm) for every possible lane change C at frame T.
 %
@@ -18,7 +18,8 @@
 %    pos(lead) - target >= half lengths + standstill + ego speed x headway
 %    -brake reach <= target - pos(ego) <= accel reach
 %    target <= end of L2 - half ego length - standstill
-% over the projected (constant-velocity) positions is satisfiable. The
+% over the projected (constant-velocity) positions is satisfiable (each
+% constraint is a dl_bound/5 atom, e.g. for `#show dl_bound/5.`). The
 % clingo-dl assignment of target(W,C,T) is where the ego car would go: its
 % constant-speed position when that is safe (keep_speed/3), else a safe
 % position within its reach (clingo-dl assigns the rearmost one).
@@ -101,9 +102,14 @@ bounding(W, E, T) :- lag(W, _, E, T).
 bounding(W, E, T) :- lead(W, _, E, T).
 bounding(W, E, T) :- candidate(W, _, T), ego(E).
 
+%*! dl_bound(W,U,V,K,T)
+The difference constraint U - V <= K (cm) holds in view W at frame T; U and V are difference-logic variables (pos(W,E,T), target(W,C,T)) or 0. Every constraint of the projection is a dl_bound: one &diff rule grounds them all (gringo's cost per theory rule is some ten times that of a plain rule).
+*%
+&diff{ U - V } <= K :- dl_bound(W, U, V, K, T).
+
 % Anchor each bounding vehicle's projected position.
-&diff{ pos(W,E,T) - 0 } <= P  :- bounding(W, E, T), projected(W, E, P, T).
-&diff{ 0 - pos(W,E,T) } <= -P :- bounding(W, E, T), projected(W, E, P, T).
+dl_bound(W, pos(W,E,T), 0, P, T)  :- bounding(W, E, T), projected(W, E, P, T).
+dl_bound(W, 0, pos(W,E,T), -P, T) :- bounding(W, E, T), projected(W, E, P, T).
 
 %*! possible(W,C,T)
 The lane change C is possible in view W: its difference constraints are satisfiable.
@@ -118,19 +124,19 @@ The possible lane change C can be done at constant speed: the ego car's target i
 { keep_speed(W, C, T) } :- possible(W, C, T).
 #heuristic keep_speed(W, C, T) : possible(W, C, T). [1@1, true]
 #maximize{ 1@1, W, C, T : keep_speed(W, C, T) }.
-&diff{ target(W,C,T) - pos(W,Ego,T) } <= 0 :- keep_speed(W, C, T), ego(Ego).
-&diff{ pos(W,Ego,T) - target(W,C,T) } <= 0 :- keep_speed(W, C, T), ego(Ego).
+dl_bound(W, target(W,C,T), pos(W,Ego,T), 0, T) :- keep_speed(W, C, T), ego(Ego).
+dl_bound(W, pos(W,Ego,T), target(W,C,T), 0, T) :- keep_speed(W, C, T), ego(Ego).
 
 % Behind the lead, ahead of the lag, with headway and standstill distance.
-&diff{ target(W,C,T) - pos(W,B,T) } <= -D :- possible(W, C, T), lead(W, C, B, T), ego(Ego),
+dl_bound(W, target(W,C,T), pos(W,B,T), -D, T) :- possible(W, C, T), lead(W, C, B, T), ego(Ego),
     dimension(B, LB, _), dimension(Ego, LE, _), at(W, Ego, _, _, _, VE, T),
     D = LB/2 + LE/2 + lc_standstill_cm + VE * lc_headway_ms / 1000.
-&diff{ pos(W,A,T) - target(W,C,T) } <= -D :- possible(W, C, T), lag(W, C, A, T), ego(Ego),
+dl_bound(W, pos(W,A,T), target(W,C,T), -D, T) :- possible(W, C, T), lag(W, C, A, T), ego(Ego),
     dimension(A, LA, _), dimension(Ego, LE, _), at(W, A, _, _, _, VA, T),
     D = LA/2 + LE/2 + lc_standstill_cm + VA * lc_headway_ms / 1000.
 % Within the ego's reach over the horizon.
-&diff{ target(W,C,T) - pos(W,Ego,T) } <= Hi - P :- possible(W, C, T), ego(Ego), reach(W, _, Hi, T), projected(W, Ego, P, T).
-&diff{ pos(W,Ego,T) - target(W,C,T) } <= P - Lo :- possible(W, C, T), ego(Ego), reach(W, Lo, _, T), projected(W, Ego, P, T).
+dl_bound(W, target(W,C,T), pos(W,Ego,T), Hi - P, T) :- possible(W, C, T), ego(Ego), reach(W, _, Hi, T), projected(W, Ego, P, T).
+dl_bound(W, pos(W,Ego,T), target(W,C,T), P - Lo, T) :- possible(W, C, T), ego(Ego), reach(W, Lo, _, T), projected(W, Ego, P, T).
 % Before the end of the target lane.
-&diff{ target(W,change_lane(Ego,L1,L2,Loc),T) - 0 } <= S :- possible(W, change_lane(Ego,L1,L2,Loc), T),
+dl_bound(W, target(W,change_lane(Ego,L1,L2,Loc),T), 0, S, T) :- possible(W, change_lane(Ego,L1,L2,Loc), T),
     usable_to(L2, End), dimension(Ego, LE, _), S = End - LE/2 - lc_standstill_cm.
