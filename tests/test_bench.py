@@ -11,7 +11,7 @@ import pytest
 from situ.bench import bench, summary
 
 FIGURES = {"vehicles", "frames", "median_ms", "p95_ms", "fps", "stages_ms", "ground_atoms", "ground_rules",
-           "peak_rss_mb", "reasoner_ms", "baseline_median_ms", "speedup_vs_baseline", "cli_median_ms"}
+           "peak_rss_mb", "reasoner_ms", "host_ms", "baseline_median_ms", "speedup_vs_baseline", "cli_median_ms"}
 
 
 def test_bench_reports_every_figure_for_each_size():
@@ -19,8 +19,9 @@ def test_bench_reports_every_figure_for_each_size():
     assert [r["vehicles"] for r in results] == [20, 200]
     for r in results:
         assert FIGURES <= set(r)
-        assert set(r["stages_ms"]) == {"host_before", "ground", "solve", "drain"}
+        assert set(r["stages_ms"]) == {"host_before", "load", "ground", "solve", "free", "drain"}
         assert 0 < r["reasoner_ms"] < r["median_ms"] <= r["p95_ms"]
+        assert 0 < r["host_ms"] < r["median_ms"] - r["reasoner_ms"]
         assert r["fps"] == pytest.approx(1000 / r["median_ms"])
         assert r["ground_atoms"] > 0 and r["cli_median_ms"] > 0 and r["baseline_median_ms"] > 0
     assert results[1]["ground_atoms"] > 5 * results[0]["ground_atoms"]

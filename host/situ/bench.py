@@ -4,9 +4,9 @@ Generates highway scenes of N vehicles on 3 lanes (seeded), runs the full
 per-frame pipeline (perception, memory, facts, grounding, solving with
 clingo-dl, draining, comparison) and prints per vehicle count the median and
 95th-percentile ms per frame, frames per second, the split across stages
-(host before the solve: perception, memory, facts, a fresh Control with the
-KB; grounding; solving; draining: copying the model out and building the
-assessment),
+(host before the solve: perception, memory, facts; loading: a fresh Control
+with the KB's statements; grounding; solving; freeing the frame's program;
+draining: copying the model out and building the assessment),
 the ground program size and the peak memory. In the same run: the
 straightforward baseline (a new problem text per frame, parsed by a fresh
 clingo-dl control, no caching of the KB or of symbols) and the clingo
@@ -144,13 +144,17 @@ def _percentile(values: list[float], q: float) -> float:
     return values[min(len(values) - 1, int(round(q * (len(values) - 1))))]
 
 
+# host_before: perception, memory, facts; load: a fresh Control with the KB's statements; ground;
+# solve; free: clingo releasing the frame's program; drain: the model copied out, the assessment built
+STAGES = ("host_before", "load", "ground", "solve", "free", "drain")
+CLINGO_STAGES = ("load", "ground", "solve", "free")
 CLI_FRAMES = range(10, 15)   # the frames whose programs the clingo command line solves again
 
 
 def run_pipeline(road: Road, frames, config: Config, capture: list | None = None) -> dict:
     """The full pipeline frame by frame; with `capture`, the facts of CLI_FRAMES are appended to it."""
     assessor = Assessor(config=config, road=road, statistics=True)
-    per_frame, stages = [], {"host_before": [], "ground": [], "solve": [], "drain": []}
+    per_frame, stages = [], {k: [] for k in STAGES}
     if capture is not None:
         solve = assessor.reasoner.solve
 
@@ -169,10 +173,14 @@ def run_pipeline(road: Road, frames, config: Config, capture: list | None = None
     warm = per_frame[WARM_UP:] or per_frame
     median = statistics.median(warm)
     reasoner = [g + s for g, s in zip(stages["ground"][WARM_UP:], stages["solve"][WARM_UP:])] or [0.0]
+    clingo_work = [sum(x) for x in zip(*(stages[k][WARM_UP:] for k in CLINGO_STAGES))] or [0.0]
+    host = [t - c for t, c in zip(warm, clingo_work)]
     return {
         "per_frame_ms": [x * 1000 for x in per_frame],
         "median_ms": median * 1000,
         "reasoner_ms": statistics.median(reasoner) * 1000,
+        # everything but clingo's work on the frame's program, per frame (median)
+        "host_ms": statistics.median(host) * 1000 if host else 0.0,
         "p95_ms": _percentile(warm, 0.95) * 1000,
         "fps": 1.0 / median,
         "stages_ms": {k: statistics.median(v[WARM_UP:] or v) * 1000 for k, v in stages.items()},
@@ -266,8 +274,9 @@ def bench(counts=(20, 50, 100, 200, 400), frames: int = 200, baseline_frames: in
 def _line(r: dict) -> str:
     s = r["stages_ms"]
     text = (f"{r['vehicles']:4d} vehicles: median {r['median_ms']:7.2f} ms  p95 {r['p95_ms']:7.2f} ms  "
-            f"{r['fps']:7.1f} frames/s | host {s['host_before']:.2f} ground {s['ground']:.2f} "
-            f"solve {s['solve']:.2f} drain {s['drain']:.2f} ms | ground {r['ground_atoms']} atoms "
+            f"{r['fps']:7.1f} frames/s | host {s['host_before']:.2f} load {s['load']:.2f} "
+            f"ground {s['ground']:.2f} solve {s['solve']:.2f} free {s['free']:.2f} drain {s['drain']:.2f} ms "
+            f"| ground {r['ground_atoms']} atoms "
             f"{r['ground_rules']} rules | peak RSS {r['peak_rss_mb']:.0f} MB")
     if "baseline_median_ms" in r:
         text += f" | baseline {r['baseline_median_ms']:.2f} ms ({r['speedup_vs_baseline']:.1f}x)"
@@ -284,10 +293,11 @@ def summary(results: list[dict]) -> str:
         lines.append(f"time per frame at 200 vs 20 vehicles: {ratio:.1f}x (target <= 12x)")
     if 20 in by:
         r = by[20]
-        s = r["stages_ms"]
-        host = s["host_before"] + s["drain"]
+        strict = 1 - r["reasoner_ms"] / r["median_ms"]
         lines.append(f"20 vehicles: {r['fps']:.0f} frames/s (target >= 300); host share "
-                     f"{100 * host / r['median_ms']:.0f}% of a frame (target <= 30%)")
+                     f"{100 * r['host_ms'] / r['median_ms']:.0f}% of a frame (target <= 30%; everything but clingo's "
+                     f"loading, grounding, solving and freeing of the frame's program; "
+                     f"{100 * strict:.0f}% counting all but grounding and solving)")
     if 200 in by:
         lines.append(f"200 vehicles: {by[200]['fps']:.0f} frames/s (target >= 30)")
     for n in (20, 200):

@@ -85,8 +85,11 @@ class Assessor:
         assessment = drain(model, frame.index, frame.t, frame.ego.id, dimensions)
         self._carry(model, frame)
         t3 = time.perf_counter()
-        self.timings = {"host_before": t1 - t0 + model.timings["facts"], "ground": model.timings["ground"],
-                        "solve": model.timings["solve"], "drain": t3 - t2 + model.timings["extract"]}
+        tm = model.timings
+        # host_before: perception, memory, facts; load/ground/solve/free: clingo's work on the
+        # frame's program; drain: copying the model out, the assessment, carrying the state
+        self.timings = {"host_before": t1 - t0 + tm["facts"], "load": tm["load"], "ground": tm["ground"],
+                        "solve": tm["solve"], "free": tm["free"], "drain": t3 - t2 + tm["extract"]}
         self.sizes = model.sizes
         self.previous_frame = frame.index
         self.previous_t = frame.t

@@ -60,6 +60,7 @@ class Reasoner:
             add = builder.add
             for statement in self.statements:
                 add(statement)
+        t_load = time.perf_counter()
         with ctl.backend() as backend:
             add_atom, add_rule = backend.add_atom, backend.add_rule
             for symbol in facts:
@@ -99,8 +100,14 @@ class Reasoner:
             raise RuntimeError("the knowledge base has no answer set for this frame (an inconsistent rule?)")
         model = found[-1]
         # "extract": copying the model's symbols out (inside the solve call, but host work)
-        model.timings = {"facts": t1 - t0, "ground": t2 - t1, "solve": t3 - t2 - extract[0], "extract": extract[0]}
+        # "load": a fresh Control with the KB's statements (gringo's non-ground program);
+        # "facts": the frame's facts through the backend
         if self.statistics:
             stats = ctl.statistics["problem"]["lp"]
             model.sizes = {"atoms": int(stats["atoms"]), "rules": int(stats["rules"])}
+        t4 = time.perf_counter()
+        del ctl, theory         # "free": clingo releases the frame's program
+        t5 = time.perf_counter()
+        model.timings = {"load": t_load - t0, "facts": t1 - t_load, "ground": t2 - t1,
+                         "solve": t3 - t2 - extract[0], "extract": extract[0], "free": t5 - t4}
         return model
