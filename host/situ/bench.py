@@ -153,7 +153,7 @@ CLI_FRAMES = range(10, 15)   # the frames whose programs the clingo command line
 
 def run_pipeline(road: Road, frames, config: Config, capture: list | None = None) -> dict:
     """The full pipeline frame by frame; with `capture`, the facts of CLI_FRAMES are appended to it."""
-    assessor = Assessor(config=config, road=road, statistics=True)
+    assessor = Assessor(config=config, road=road)
     per_frame, stages = [], {k: [] for k in STAGES}
     if capture is not None:
         solve = assessor.reasoner.solve
@@ -164,7 +164,9 @@ def run_pipeline(road: Road, frames, config: Config, capture: list | None = None
             return solve(facts, budget)
 
         assessor.reasoner.solve = capturing
-    for frame in frames:
+    for i, frame in enumerate(frames):
+        # the ground program's size, read from clingo's statistics (a few ms) on the last frame only
+        assessor.reasoner.statistics = i == len(frames) - 1
         t0 = time.perf_counter()
         assessor.step(frame)
         per_frame.append(time.perf_counter() - t0)
