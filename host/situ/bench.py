@@ -7,7 +7,8 @@ clingo-dl, draining, comparison) and prints per vehicle count the median and
 (host before the solve: perception, memory, facts; loading: a fresh Control
 with the KB's statements; grounding; solving; freeing the frame's program;
 draining: copying the model out and building the assessment),
-the ground program size and the peak memory. In the same run: the
+the ground program size and the peak memory (each vehicle count in a fresh
+process). In the same run: the
 straightforward baseline (a new problem text per frame, parsed by a fresh
 clingo-dl control, no caching of the KB or of symbols) and the clingo
 command line alone on the same frame programs (the floor the host adds to).
@@ -251,25 +252,40 @@ def run_cli_floor(programs: list[list]) -> dict | None:
     return {"median_ms": statistics.median(times) * 1000}
 
 
+def bench_size(n: int, frames: int = 200, baseline_frames: int = 30, seed: int = 1,
+               baseline: bool = True, cli: bool = True) -> dict:
+    """The figures for one vehicle count (run in a fresh process by bench())."""
+    road, fs = _frames(scene_records(n, frames, seed))
+    programs: list = []
+    row = {"vehicles": n, "frames": len(fs), **run_pipeline(road, fs, Config(), capture=programs if cli else None)}
+    per_frame = row.pop("per_frame_ms")
+    if baseline:
+        # side by side on the same frames: the pipeline's median over the baseline's frames
+        base = run_baseline(road, fs[:baseline_frames])
+        same = statistics.median(per_frame[WARM_UP:baseline_frames] or per_frame)
+        row["baseline_median_ms"] = base["median_ms"]
+        row["speedup_vs_baseline"] = base["median_ms"] / same
+    if cli:
+        floor = run_cli_floor(programs)
+        row["cli_median_ms"] = floor["median_ms"] if floor else None
+    return row
+
+
 def bench(counts=(20, 50, 100, 200, 400), frames: int = 200, baseline_frames: int = 30, seed: int = 1,
           baseline: bool = True, cli: bool = True) -> list[dict]:
+    """Every vehicle count in a fresh process, one after the other: clingo keeps every symbol it
+    made, so in one process the later sizes would pay for the earlier ones' symbol table and the
+    peak memory would add up (`situ run` recycles its assessor process the same way)."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
     results = []
-    for n in counts:
-        road, fs = _frames(scene_records(n, frames, seed))
-        programs: list = []
-        row = {"vehicles": n, "frames": len(fs), **run_pipeline(road, fs, Config(), capture=programs if cli else None)}
-        per_frame = row.pop("per_frame_ms")
-        if baseline:
-            # side by side on the same frames: the pipeline's median over the baseline's frames
-            base = run_baseline(road, fs[:baseline_frames])
-            same = statistics.median(per_frame[WARM_UP:baseline_frames] or per_frame)
-            row["baseline_median_ms"] = base["median_ms"]
-            row["speedup_vs_baseline"] = base["median_ms"] / same
-        if cli:
-            floor = run_cli_floor(programs)
-            row["cli_median_ms"] = floor["median_ms"] if floor else None
-        results.append(row)
-        print(_line(row), file=sys.stderr, flush=True)
+    with ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn"),
+                             max_tasks_per_child=1) as pool:
+        for n in counts:
+            row = pool.submit(bench_size, n, frames, baseline_frames, seed, baseline, cli).result()
+            results.append(row)
+            print(_line(row), file=sys.stderr, flush=True)
     return results
 
 

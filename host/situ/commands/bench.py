@@ -36,7 +36,7 @@ def run(args) -> int:
         return 0
 
     print(f"situ bench: {platform.processor() or platform.machine()}, Python {platform.python_version()}, "
-          f"one process (one core), {args.frames} frames per size", file=sys.stderr)
+          f"one core, each vehicle count in a fresh process, {args.frames} frames per size", file=sys.stderr)
     results = bench(tuple(args.vehicles), frames=args.frames, seed=args.seed,
                     baseline=not args.no_baseline, cli=not args.no_cli)
     text = summary(results)
