@@ -24,24 +24,17 @@ from pathlib import Path
 
 import clingo
 from clingo import ast
-from clingodl import ClingoDLTheory
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "host"))
 
+from grounding_floor import control  # noqa: E402  (benchmarks/, next to this script)
 from situ.kb import kb_dir, rewritten_statements  # noqa: E402
-from situ.reasoner import BASE_ARGS  # noqa: E402
 
 PROFILED = (ast.ASTType.Rule, ast.ASTType.ShowTerm, ast.ASTType.Heuristic, ast.ASTType.Minimize)
 
 
 def answer_set(statements, facts: str) -> list[clingo.Symbol]:
-    theory = ClingoDLTheory()
-    ctl = clingo.Control(BASE_ARGS)
-    theory.register(ctl)
-    with ast.ProgramBuilder(ctl) as builder:
-        for s in statements:
-            builder.add(s)
-    ctl.add("base", [], facts)
+    ctl, theory, _ = control(statements, extra=facts)
     ctl.ground([("base", [])])
     theory.prepare(ctl)
     atoms: list[clingo.Symbol] = []
@@ -52,14 +45,7 @@ def answer_set(statements, facts: str) -> list[clingo.Symbol]:
 def ground_ms(statements, atoms, repeat: int) -> float:
     times = []
     for _ in range(repeat):
-        ctl = clingo.Control(["--warn=none"])
-        ClingoDLTheory().register(ctl)
-        with ast.ProgramBuilder(ctl) as builder:
-            for s in statements:
-                builder.add(s)
-        with ctl.backend() as backend:
-            for symbol in atoms:
-                backend.add_rule([backend.add_atom(symbol)])
+        ctl, _, _ = control(statements, facts=atoms)
         t0 = time.perf_counter()
         ctl.ground([("base", [])])
         times.append(time.perf_counter() - t0)
