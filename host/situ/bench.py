@@ -16,7 +16,6 @@ command line alone on the same frame programs (the floor the host adds to).
 
 from __future__ import annotations
 
-import os
 import random
 import resource
 import statistics
@@ -92,16 +91,10 @@ def scene_records(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0)
     return list(scene_stream(vehicles, frames, seed, rate))
 
 
-def _proc_rss_mb(pid: int | str = "self") -> float:
-    """The resident set size of a process now (Linux), in MB."""
-    with open(f"/proc/{pid}/statm") as f:
-        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
-
-
 def soak(frames: int = 100_000, vehicles: int = 20, seed: int = 1, recycle_every: int = 1000, report=None) -> dict:
     """Assess `frames` frames of a long drive (traffic renewed every 2 s) and watch the memory:
     the resident set of this process plus the assessor's child process (isolated.py)."""
-    from .isolated import IsolatedAssessor
+    from .isolated import IsolatedAssessor, resident_mb
 
     assessor = IsolatedAssessor(source="soak", recycle_every=recycle_every)
     rss: dict[int, float] = {}
@@ -115,7 +108,7 @@ def soak(frames: int = 100_000, vehicles: int = 20, seed: int = 1, recycle_every
                 continue
             n += 1
             if n % 100 == 0 or n in checkpoints:
-                peak = max(peak, _proc_rss_mb() + _proc_rss_mb(assessor._process.pid))
+                peak = max(peak, resident_mb() + resident_mb(assessor._process.pid))
             if n in checkpoints:
                 rss[n] = peak
                 if report:

@@ -22,9 +22,9 @@ from .config import Config
 from .frame import FrameError
 
 
-def resident_mb() -> float:
-    """This process's resident set size now (Linux /proc), in MB."""
-    with open("/proc/self/statm") as f:
+def resident_mb(pid: int | str = "self") -> float:
+    """The resident set size of a process (this one by default) now (Linux /proc), in MB."""
+    with open(f"/proc/{pid}/statm") as f:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
 
 
