@@ -4,7 +4,9 @@
 % Purpose : declare every predicate the host feeds, so partial fixtures ground
 %           without warnings and domain experts see the whole input at a glance.
 % Units   : integers only: lengths in cm, speeds in cm/s, times in ms,
-%           probabilities in percent (the host converts SI floats at the boundary).
+%           probabilities in ppm (parts per million; the host converts SI floats
+%           at the boundary, rounding probabilities up and durations down, so
+%           that no rounding moves a value across a threshold the KB compares).
 % Time    : a time point is a frame index T; the previous assessed frame is P,
 %           linked by step(P,T). The host carries the fluent values of the
 %           previous solve in as was(W,F,V,T) (see ec/core.lp).
@@ -21,7 +23,7 @@ P is the previous assessed frame and T the current one (absent at the first fram
 #defined step/2.
 
 %*! clock(T,Ms)
-The timestamp of frame T in milliseconds.
+The timestamp of frame T in milliseconds (given for the current frame and, after the first frame, for the previous one).
 *%
 #defined clock/2.
 
@@ -70,10 +72,15 @@ R is the rearmost candidate row on lane L.
 *%
 #defined row_first/3.
 
-%*! fixation(E,P,D,T)
-The driver fixates entity E with probability P (percent) for the current duration D (ms) at frame T.
+%*! fixation(E,P,T)
+The eye tracker's probability P (ppm, 0..1000000, rounded up) that the driver's gaze is on entity E at frame T. Vehicles without gaze data have no fixation.
 *%
-#defined fixation/4.
+#defined fixation/3.
+
+%*! fixation_time(E,D,T)
+The eye tracker's duration D (ms, rounded down) of the current fixation on E at frame T, when the input gives one (ec/epistemic.lp counts it from the frames otherwise).
+*%
+#defined fixation_time/3.
 
 %*! automation_state(B,T)
 The ego automation is active (B = true) or not (B = false) at frame T, as sensed.
@@ -101,7 +108,7 @@ Reason of the take-over request (a string from the vehicle).
 #defined takeover_reason/2.
 
 %*! audio(B,T)
-The take-over audio signal (chime) is sounding (true) or not (false).
+The take-over audio signal (chime) is sounding (true) or not (false). Absent when the input has no audio channel: unknown, not "on" (see chime_when_audio_unknown in ec/epistemic.lp).
 *%
 #defined audio/2.
 

@@ -29,3 +29,7 @@
 #show keep_speed/3.
 #show divergence/4.
 #show score/3.
+#show relevant/2.
+#show vehicle_status/3.
+#show attention_target/2.
+#show ego_lane_change/5.

@@ -32,9 +32,26 @@ def test_update_pulls_towards_the_sensed_position_and_uncertainty_grows_unseen()
     m.predict(3.0)
     assert m.cov[0, 0, 0, 0] > var0             # unseen: less sure where it is
     m.update("a", (170.0, 0.0), (20.0, 0.0), "car", 4.5, 1.8, -1)   # it braked
-    x = m.rows()[0].x
-    assert 170.0 - 1.0 < x <= 170.0             # the fixation all but resets the belief
-    assert m.cov[0, 0, 0, 0] < 0.3 ** 2 + 1e-9
+    row = m.rows()[0]
+    assert (row.x, row.vx) == (170.0, 20.0)     # a fixation: the belief is the sensed state
+    assert m.cov[0, 0, 0, 0] == pytest.approx(0.3 ** 2)
+
+
+def test_a_watched_car_braking_is_believed_at_its_new_speed():
+    """Algorithm 1 updates the estimate "with the sensed one": a car fixated every frame while it
+    brakes from 30 to 21 m/s (3 m/s^2) is believed at 21 m/s once the driver looks away, and 2 s
+    later where it really is (constant speed after the braking)."""
+    m = Memory()
+    x, v = 0.0, 30.0
+    for k in range(31):                    # 3 s at 10 Hz, fixated every frame
+        t = k * 0.1
+        m.predict(t)
+        m.update("a", (x, 0.0), (v, 0.0), "car", 4.5, 1.8, -1)
+        x, v = x + v * 0.1 - 0.5 * 3.0 * 0.01 if v > 21.0 else x + v * 0.1, max(21.0, v - 0.3)
+    sensed_x, sensed_v = m.rows()[0].x, m.rows()[0].vx
+    assert sensed_v == pytest.approx(21.0)
+    m.predict(3.0 + 2.0)                    # looked away for 2 s; it keeps 21 m/s
+    assert m.rows()[0].x == pytest.approx(sensed_x + 2.0 * 21.0)
 
 
 def test_retain_drops_forgotten_vehicles():
@@ -55,15 +72,27 @@ def test_angular_distance_to_a_box():
     assert side == pytest.approx(math.atan(0.1) - math.atan(0.9 / 47.75), abs=0.002)
 
 
-def test_fixation_probability_and_dwell_time():
+def test_fixation_probability_from_a_gaze_ray_and_no_host_decision():
+    """From a gaze ray the host computes probabilities only: the duration is unknown (None), the
+    KB counts it (kb/ec/epistemic.lp, dwell/3); given probabilities and times pass as given."""
     from situ.frame import Automation, Ego, Frame, Gaze
 
     ego = Ego("ego", "car", (0, 0, 0), (0, 0, 0), (25, 0, 0), False, False, 0.0, 120, -1, (4.8, 1.9, 1.5))
     auto = Automation(False, 0.0, 0, "", True)
     near, far = vehicle(50.0, 0.0, "near"), vehicle(50.0, 6.0, "far")
-    p = Perception(accuracy_deg=0.6, threshold=0.5)
+    p = Perception(accuracy_deg=0.6)
     gaze = Gaze((0, 0, 1.2), (1, 0, 0))
     out = [p.fixations(Frame(k, k * 0.1, ego, auto, (near, far), gaze=gaze)) for k in range(4)]
-    assert out[-1]["near"][0] == 1.0 and out[-1]["far"][0] < 1e-6
-    assert [round(o["near"][1]) for o in out] == [0, 100, 200, 300]
-    assert out[-1]["far"][1] == 0.0
+    assert out[-1]["near"] == (1.0, None) and out[-1]["far"][0] < 1e-6 and out[-1]["far"][1] is None
+    given = Vehicle("g", "car", (9, 0, 0.75), (0, 0, 0), (25.0, 0, 0), (0, 0, 0), (4.5, 1.8, 1.5), -1, 0.503, 340.7)
+    assert p.fixations(Frame(5, 0.5, ego, auto, (given,)))["g"] == (0.503, 340.7)
+
+
+def test_no_rounding_moves_a_probability_or_duration_across_a_threshold():
+    from situ.units import ms_down, ppm
+
+    assert ppm(0.503) == 503000 and ppm(0.5) == 500000 and ppm(0.07) == 70000
+    assert ppm(0.5000001) == 500001 > 500000          # above 0.5 stays above 50 % (P > 50 * 10000)
+    assert ppm(0.4999999) == 500000                   # not above stays not above
+    assert ppm(1.0) == 1_000_000 and ppm(0.0) == 0
+    assert ms_down(149.9) == 149 < 150 and ms_down(150.0) == 150   # D >= fixation_min_ms as on the float

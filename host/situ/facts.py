@@ -16,7 +16,7 @@ import clingo
 from clorm import ConstantField, FactBase, IntegerField, Predicate, RawField, StringField, SymbolPredicateUnifier
 
 from .frame import Frame, Road
-from .units import cm, ms, percent
+from .units import cm, ms, ms_down, ppm
 
 # ---------------------------------------------------------------------------
 # The typed schema (clorm).
@@ -93,8 +93,13 @@ class RowFirst(Predicate, name="row_first"):
 
 class Fixation(Predicate, name="fixation"):
     id = StringField
-    probability = IntegerField
-    duration = IntegerField
+    probability = IntegerField    # ppm, rounded up
+    t = IntegerField
+
+
+class FixationTime(Predicate, name="fixation_time"):
+    id = StringField
+    duration = IntegerField       # ms, rounded down
     t = IntegerField
 
 
@@ -147,7 +152,7 @@ class Was(Predicate, name="was"):
 
 
 INPUT_PREDICATES = [Now, Step, Clock, Lane, LaneEndFact, EgoFact, Entity, Dimension, Sensed,
-                    Predicted, RowNext, RowFirst, Fixation, AutomationState, TakeoverRequest,
+                    Predicted, RowNext, RowFirst, Fixation, FixationTime, AutomationState, TakeoverRequest,
                     TimeUntilOddBoundary, CriticalityLevel, TakeoverReason, Audio, Indicator,
                     SpeedLimit, Was]
 _UNIFIER = SymbolPredicateUnifier(predicates=INPUT_PREDICATES)
@@ -222,16 +227,20 @@ class MemoryRow:
 
 
 def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
-                  memory: Sequence[MemoryRow], fixations: dict[str, tuple[float, float]],
-                  carried: Sequence[Sequence[clingo.Symbol]], cache: Symbols) -> list[clingo.Symbol]:
-    """All input facts of one frame. `fixations` maps vehicle id -> (probability, ms);
-    `carried` are the (view, fluent, value) of the holds_at/4 atoms of the previous frame's model."""
+                  memory: Sequence[MemoryRow], fixations: dict[str, tuple[float, float | None]],
+                  carried: Sequence[Sequence[clingo.Symbol]], cache: Symbols,
+                  previous_t: float | None = None) -> list[clingo.Symbol]:
+    """All input facts of one frame. `fixations` maps vehicle id -> (probability, ms or None);
+    `carried` are the (view, fluent, value) of the holds_at/4 atoms of the previous frame's model;
+    `previous_t` is the previous frame's time (s)."""
     S = cache.string
     N = cache.number
     T = N(t)
     out: list[clingo.Symbol] = [Function("now", [T]), Function("clock", [T, Number(ms(frame.t))])]
     if previous is not None:
         out.append(Function("step", [N(previous), T]))
+        if previous_t is not None:
+            out.append(Function("clock", [N(previous), Number(ms(previous_t))]))
         # holds_at(W,F,V,P) of the previous solve -> was(W,F,V,T)
         out.extend(Function("was", [w, f, v, T]) for w, f, v in carried)
 
@@ -261,7 +270,9 @@ def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
         used.add(v.lane)
         fix = fixations.get(v.id)
         if fix is not None:
-            out.append(Function("fixation", [sid, N(percent(fix[0])), N(int(round(fix[1]))), T]))
+            out.append(Function("fixation", [sid, Number(ppm(fix[0])), T]))
+            if fix[1] is not None:
+                out.append(Function("fixation_time", [sid, Number(ms_down(fix[1])), T]))
 
     present = {v.id for v in frame.vehicles}
     for m in memory:
@@ -295,9 +306,9 @@ def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
     out.append(Function("criticality_level", [N(a.criticality_level), T]))
     if a.takeover_reason:
         out.append(Function("takeover_reason", [S(a.takeover_reason), T]))
-    # Without an audio channel in the input, the chime is taken to sound while a TOR is active.
-    audio = a.takeover_request if frame.audio_signal is None else frame.audio_signal
-    out.append(Function("audio", [boolean(audio), T]))
+    # Without an audio channel in the input the chime is unknown: no audio/2 (the KB decides).
+    if frame.audio_signal is not None:
+        out.append(Function("audio", [boolean(frame.audio_signal), T]))
     out.append(Function("indicator", [LEFT, boolean(ego.indicator_left), T]))
     out.append(Function("indicator", [RIGHT, boolean(ego.indicator_right), T]))
     out.append(Function("speed_limit", [N(int(round(ego.current_speed_limit))), T]))

@@ -6,8 +6,10 @@ decided by the KB's epistemic layer (kb/ec/epistemic.lp): after each frame the
 host reads the fluents known(E) and on_lane(E,L) of the driver view and the
 sense(E) events. This module only does the numbers: per vehicle a filter with
 state (station, speed) along the road and (offset, speed) across it, predicted
-every frame and updated with the sensed position whenever the driver fixates
-the vehicle again. All filters are stepped together with numpy.
+every frame, and set to the sensed state whenever the driver fixates the
+vehicle (Algorithm 1: the estimate is updated "with the sensed one"), so a
+watched car's new speed is believed at once and only unobserved time adds
+uncertainty. All filters are stepped together with numpy.
 """
 
 from __future__ import annotations
@@ -67,25 +69,21 @@ class Memory:
 
     def update(self, entity: str, position: tuple[float, float], velocity: tuple[float, float],
                vtype: str, length: float, width: float, lane: int) -> None:
-        """The driver fixated `entity`: correct its filter with the sensed state (or start one)."""
-        z = np.array([[position[0], velocity[0]], [position[1], velocity[1]]])  # per axis (pos, vel)
+        """The driver fixated `entity`: the belief becomes the sensed state (or a new filter starts),
+        with the measurement's uncertainty."""
+        z = np.array([position[0], velocity[0], position[1], velocity[1]], dtype=float)
+        init = np.diag([self.r, self.r])
         i = self.index.get(entity)
         if i is None:
             self.index[entity] = len(self.ids)
             self.ids.append(entity)
             self.meta.append(_Meta(vtype, length, width, lane))
             self.state = np.vstack([self.state, z.reshape(1, 4)])
-            init = np.diag([self.r, self.r])
             self.cov = np.concatenate([self.cov, np.stack([init, init])[None]], axis=0)
             return
         self.meta[i].lane = lane
-        r = np.diag([self.r, self.r])
-        for axis in (0, 1):
-            p = self.cov[i, axis]
-            x = self.state[i, 2 * axis:2 * axis + 2]
-            k = p @ np.linalg.inv(p + r)          # H = I: position and speed are perceived
-            self.state[i, 2 * axis:2 * axis + 2] = x + k @ (z[axis] - x)
-            self.cov[i, axis] = (np.eye(2) - k) @ p
+        self.state[i] = z
+        self.cov[i] = init
 
     def believe_lane(self, entity: str, lane: int) -> None:
         i = self.index.get(entity)

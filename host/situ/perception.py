@@ -2,9 +2,11 @@
 
 Inputs usually carry the perception module's result per vehicle
 (fixation_probability, fixation_time). Inputs that carry a 3D gaze ray instead
-get them computed here: the angular distance between the gaze ray and the
-vehicle's box, with the eye tracker's accuracy as the spread of a Gaussian
-angular error, and the fixation time as the dwell time on the object.
+get the probability computed here: the angular distance between the gaze ray
+and the vehicle's box, with the eye tracker's accuracy as the spread of a
+Gaussian angular error. Nothing is decided here: whether the driver looks at a
+vehicle, and for how long (a duration the input does not give is counted from
+the frames), is decided by the KB (kb/ec/epistemic.lp: looks_at, dwell, sense).
 """
 
 from __future__ import annotations
@@ -48,29 +50,19 @@ def angular_distance(origin, direction, vehicle: Vehicle) -> float:
 
 
 class Perception:
-    """Per-object fixation probability and time for each frame."""
+    """Per-object fixation probability (and the tracker's fixation time, when given) for each frame."""
 
-    def __init__(self, accuracy_deg: float = 0.6, threshold: float = 0.5):
+    def __init__(self, accuracy_deg: float = 0.6):
         self.sigma = math.radians(accuracy_deg)
-        self.threshold = threshold
-        self._dwell: dict[str, float] = {}   # ms the gaze has stayed on an object
-        self._last_t: float | None = None
 
-    def fixations(self, frame: Frame) -> dict[str, tuple[float, float]]:
-        """vehicle id -> (probability 0..1, fixation time ms); vehicles without data are absent."""
-        dt_ms = 0.0 if self._last_t is None else max(0.0, (frame.t - self._last_t) * 1000)
-        self._last_t = frame.t
-        out: dict[str, tuple[float, float]] = {}
+    def fixations(self, frame: Frame) -> dict[str, tuple[float, float | None]]:
+        """vehicle id -> (probability 0..1, fixation time ms or None); vehicles without data are absent."""
+        out: dict[str, tuple[float, float | None]] = {}
         gaze = frame.gaze
-        dwell: dict[str, float] = {}
         for v in frame.vehicles:
             if v.fixation_probability is not None:
-                out[v.id] = (v.fixation_probability, v.fixation_time or 0.0)
+                out[v.id] = (v.fixation_probability, v.fixation_time)
             elif gaze is not None:
                 theta = angular_distance(gaze.origin, gaze.direction, v)
-                probability = math.exp(-0.5 * (theta / self.sigma) ** 2)
-                if probability > self.threshold:
-                    dwell[v.id] = self._dwell.get(v.id, 0.0) + dt_ms
-                out[v.id] = (probability, dwell.get(v.id, 0.0))
-        self._dwell = dwell
+                out[v.id] = (math.exp(-0.5 * (theta / self.sigma) ** 2), None)
         return out

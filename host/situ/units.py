@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import math
+from decimal import Decimal
+
 CM_PER_M = 100
 MS_PER_S = 1000
+PPM = 1_000_000
 
 
 def cm(metres: float) -> int:
@@ -16,9 +20,21 @@ def ms(seconds: float) -> int:
     return int(round(seconds * MS_PER_S))
 
 
-def percent(probability: float) -> int:
-    """A probability in [0, 1] to percent."""
-    return int(round(probability * 100))
+def ppm(probability: float) -> int:
+    """A probability in [0, 1] to parts per million, rounded up.
+
+    The KB compares probabilities with a strict `>` against thresholds in whole ppm
+    (kb/ec/epistemic.lp: P > fixation_threshold * 10000): for an integer K,
+    p > K <=> ceil(p) > K, so rounding up never moves a probability across such a
+    threshold. The float's shortest decimal form is what is rounded (0.07 is 70000
+    ppm, not the 70001 its binary value would give)."""
+    return math.ceil(Decimal(repr(float(probability))) * PPM)
+
+
+def ms_down(milliseconds: float) -> int:
+    """A duration in ms to whole ms, rounded down: for an integer K, d >= K <=> floor(d) >= K,
+    so the KB's `D >= fixation_min_ms` decides as on the float."""
+    return math.floor(Decimal(repr(float(milliseconds))))
 
 
 def metres(centimetres: int) -> float:

@@ -5,7 +5,8 @@
 % Input : vehicle/3, at/7, rel_long/4, rel_lane/4, rel_order/4, gap/3,
 %         gap_lane/4, possible/3, holds_at/4 (perceived(E), known(E)),
 %         lane_change_task/2, ego/1.
-% Output: relevant/2, impossible/2, unchecked/2, divergence/4, score/3.
+% Output: relevant_in/3, relevant/2, weight/3, impossible/2, unchecked/2,
+%         divergence/4, attention_target/2, vehicle_status/3, score/3.
 %
 % Priorities weight what matters for the current task: a lane change the
 % driver believes possible but is not comes first (unless the driver merely
@@ -39,30 +40,41 @@ A believed position off by more than this (cm) along the road is a position erro
 #const prio_position_error = 40.
 #const prio_missed_lane_change = 30.
 
-%*! relevant(E,T)
-Vehicle E matters for the take-over: on the ego lane or a lane next to it, within the relevance range.
+%*! relevant_in(W,E,T)
+In view W vehicle E is in a place that matters for the take-over: on the ego lane or a lane next to it, within the relevance range.
 *%
-relevant(E, T) :- vehicle(world, E, T), rel_lane(world, E, _, T), ego(Ego),
-                  at(world, E, _, X, _, _, T), at(world, Ego, _, XE, _, _, T),
-                  X - XE <= relevance_ahead_cm, XE - X <= relevance_behind_cm.
+relevant_in(W, E, T) :- vehicle(W, E, T), rel_lane(W, E, _, T), ego(Ego),
+                        at(W, E, _, X, _, _, T), at(W, Ego, _, XE, _, _, T),
+                        X - XE <= relevance_ahead_cm, XE - X <= relevance_behind_cm.
 
-% Weight of a vehicle: 20 on a lane the ego may change to (during a lane-change
-% task), 10 on the ego lane, plus 10 for overlapping (alongside) down to 1 for
-% the tenth in line.
-lane_weight(E, 20, T) :- relevant(E, T), rel_lane(world, E, left, T), lane_change_task(world, T).
-lane_weight(E, 20, T) :- relevant(E, T), rel_lane(world, E, right, T), lane_change_task(world, T).
-lane_weight(E, 10, T) :- relevant(E, T), rel_lane(world, E, same, T).
-lane_weight(E, 0, T)  :- relevant(E, T), not lane_weight(E, 20, T), not lane_weight(E, 10, T).
-near_weight(E, 10, T) :- relevant(E, T), rel_long(world, E, overlapping, T).
-near_weight(E, 11 - N, T) :- relevant(E, T), rel_order(world, E, N, T), N <= 10.
-near_weight(E, 0, T)      :- relevant(E, T), rel_order(world, E, N, T), N > 10.
-weight(E, LW + NW, T) :- lane_weight(E, LW, T), near_weight(E, NW, T).
+%*! relevant(E,T)
+Vehicle E matters for the take-over: it is sensed, and it is in a relevant place in the world view or the driver believes it in one (a car believed beside the ego car blocks that lane in the driver's mind, wherever it really is).
+*%
+relevant(E, T) :- relevant_in(world, E, T).
+relevant(E, T) :- relevant_in(driver, E, T), vehicle(world, E, T).
+
+% Weight of a relevant vehicle, in each view that holds it: 20 on a lane the
+% ego may change to (during a lane-change task), 10 on the ego lane, plus 10
+% for overlapping (alongside) down to 1 for the tenth in line. A vehicle weighs
+% what it weighs in the view where it matters most.
+lane_weight(W, E, 20, T) :- relevant(E, T), rel_lane(W, E, left, T), lane_change_task(world, T).
+lane_weight(W, E, 20, T) :- relevant(E, T), rel_lane(W, E, right, T), lane_change_task(world, T).
+lane_weight(W, E, 10, T) :- relevant(E, T), rel_lane(W, E, same, T).
+lane_weight(W, E, 0, T)  :- relevant(E, T), vehicle(W, E, T), not lane_weight(W, E, 20, T), not lane_weight(W, E, 10, T).
+near_weight(W, E, 10, T) :- relevant(E, T), rel_long(W, E, overlapping, T).
+near_weight(W, E, 11 - N, T) :- relevant(E, T), rel_order(W, E, N, T), N <= 10.
+near_weight(W, E, 0, T)      :- relevant(E, T), rel_order(W, E, N, T), N > 10.
+
+%*! weight(E,N,T)
+How much the relevant vehicle E matters for the task (the larger of its weights in the two views).
+*%
+weight(E, M, T) :- relevant(E, T), M = #max{ LW + NW : lane_weight(W, E, LW, T), near_weight(W, E, NW, T) }.
 
 believed(E, T) :- vehicle(driver, E, T).
 perceived_ever(E, T) :- now(T), holds_at(driver, perceived(E), true, T).
 
 %*! divergence(Kind,Element,Priority,T)
-The driver's picture differs from the sensed scene in Element, of the given Kind, weighted by Priority (higher first). Kinds: unperceived_vehicle, forgotten_vehicle, position_error, wrong_lane, phantom_gap, impossible_lane_change, missed_lane_change.
+The driver's picture differs from the sensed scene in Element (a vehicle id, gap(A,B), or change_lane(L1,L2,Loc) for a lane change of the ego car), of the given Kind, weighted by Priority (higher first). Kinds: unperceived_vehicle, forgotten_vehicle, position_error, wrong_lane, phantom_gap, impossible_lane_change, missed_lane_change.
 *%
 divergence(unperceived_vehicle, E, prio_unperceived_vehicle + W, T) :-
     weight(E, W, T), not perceived_ever(E, T).
@@ -81,10 +93,30 @@ impossible(C, T) :- possible(driver, C, T), not possible(world, C, T).
 % Believing a lane empty only because one has not looked at it: the vehicles
 % missed there rank first (pointing at them is what helps), then this.
 unchecked(change_lane(E,L1,L2,empty(L2)), T) :- impossible(change_lane(E,L1,L2,empty(L2)), T).
-divergence(impossible_lane_change, C, prio_impossible_lane_change, T) :- impossible(C, T), not unchecked(C, T).
-divergence(impossible_lane_change, C, prio_unchecked_lane_change, T) :- unchecked(C, T).
-divergence(missed_lane_change, C, prio_missed_lane_change, T) :-
-    possible(world, C, T), not possible(driver, C, T).
+% A lane change is named change_lane(L1,L2,Loc) in the divergences (the ego car is implied).
+divergence(impossible_lane_change, change_lane(L1,L2,Loc), prio_impossible_lane_change, T) :-
+    impossible(change_lane(E,L1,L2,Loc), T), not unchecked(change_lane(E,L1,L2,Loc), T).
+divergence(impossible_lane_change, change_lane(L1,L2,Loc), prio_unchecked_lane_change, T) :-
+    unchecked(change_lane(_,L1,L2,Loc), T).
+divergence(missed_lane_change, change_lane(L1,L2,Loc), prio_missed_lane_change, T) :-
+    possible(world, change_lane(E,L1,L2,Loc), T), not possible(driver, change_lane(E,L1,L2,Loc), T).
+
+%*! attention_target(X,T)
+The element an HMI should point the driver at: that of the divergence with the highest priority; among equal priorities the least (kind, element) in clingo's term order (the order the host lists the divergences in).
+*%
+top_priority(P, T) :- now(T), P = #max{ Q : divergence(_, _, Q, T) }, divergence(_, _, P, T).
+first_divergence(M, T) :- top_priority(P, T), M = #min{ d(K,X) : divergence(K, X, P, T) }.
+attention_target(X, T) :- first_divergence(d(_,X), T).
+
+%*! vehicle_status(E,S,T)
+What the driver makes of each sensed vehicle E, for an HMI or a report to colour it: known (relevant, believed on the right lane at about the right place), wrong (relevant, believed but on another lane or at another place), missed (relevant, not in the driver's mind) or not_relevant.
+*%
+wrong_belief(E, T) :- divergence(wrong_lane, E, _, T).
+wrong_belief(E, T) :- divergence(position_error, E, _, T).
+vehicle_status(E, known, T)        :- relevant(E, T), believed(E, T), not wrong_belief(E, T).
+vehicle_status(E, wrong, T)        :- relevant(E, T), believed(E, T), wrong_belief(E, T).
+vehicle_status(E, missed, T)       :- relevant(E, T), not believed(E, T).
+vehicle_status(E, not_relevant, T) :- vehicle(world, E, T), not relevant(E, T).
 
 % ---------------------------------------------------------------------------
 % Scores in permille (the host prints them as 0..1).
@@ -92,8 +124,7 @@ divergence(missed_lane_change, C, prio_missed_lane_change, T) :-
 n_relevant(N, T) :- now(T), N = #count{ E : relevant(E, T) }.
 n_known(N, T)    :- now(T), N = #count{ E : relevant(E, T), believed(E, T) }.
 n_correct(N, T)  :- now(T), N = #count{ E : relevant(E, T), believed(E, T),
-                                         not divergence(wrong_lane, E, _, T),
-                                         not divergence(position_error, E, _, T) }.
+                                         not wrong_belief(E, T) }.
 relevant_lane(L, T) :- ego(Ego), lane_of(world, Ego, LE, T), lane(L), adjacent(L, LE).
 relevant_lane(L, T) :- ego(Ego), lane_of(world, Ego, L, T).
 n_world_gaps(N, T) :- now(T), N = #count{ G : gap(world, G, T), gap_lane(world, G, L, T), relevant_lane(L, T) }.

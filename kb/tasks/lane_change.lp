@@ -4,7 +4,7 @@
 %
 % Input : holds_at/4 (the current task), lane_of/4, at/7, adjacent/2,
 %         free/4, free_from/4, free_to/4 (domain/free_space.lp), dimension/3, ego/1.
-% Output: target_lane/3, reach/4, candidate/3, possible/3, keep_speed/3, dl_bound/5, and the
+% Output: target_lane/3, braking_travel/3, reach/4, candidate/3, possible/3, keep_speed/3, dl_bound/5, and the
 %         difference-logic variables target(W,C,T) (the ego's centre station at
 %         the horizon, cm) for every possible lane change C at frame T.
 %
@@ -71,11 +71,18 @@ projected(W, E, X + V * lc_horizon_ms / 1000, T) :- at(W, E, _, X, _, V, T), lan
 projected(W, E, X + V * lc_horizon_ms / 1000, T) :- at(W, E, L, X, _, V, T), target_lane(W, L, T).
 
 %*! reach(W,Lo,Hi,T)
-The ego car's centre can be between Lo and Hi (cm) at the horizon, from braking to accelerating comfortably.
+The ego car's centre can be between Lo and Hi (cm) at the horizon, from braking to accelerating comfortably. Braking never takes it backwards: a car that would stop within the horizon (V <= lc_max_decel x horizon) travels V^2 / (2 lc_max_decel) and stands; otherwise it travels V x horizon - lc_max_decel x horizon^2 / 2.
 *%
-reach(W, P - lc_max_decel * (lc_horizon_ms * lc_horizon_ms / 1000) / 2000,   % cm; kept inside 32 bits
-         P + lc_max_accel * (lc_horizon_ms * lc_horizon_ms / 1000) / 2000, T) :-
-    ego(Ego), projected(W, Ego, P, T).
+reach(W, X + B, P + lc_max_accel * (lc_horizon_ms * lc_horizon_ms / 1000) / 2000, T) :-   % cm; kept inside 32 bits
+    ego(Ego), projected(W, Ego, P, T), at(W, Ego, _, X, _, _, T), braking_travel(W, B, T).
+
+%*! braking_travel(W,B,T)
+How far (cm) the ego car gets over the horizon when braking at lc_max_decel from its speed, stopping (and staying) if it comes to a standstill.
+*%
+braking_travel(W, V * lc_horizon_ms / 1000 - lc_max_decel * (lc_horizon_ms * lc_horizon_ms / 1000) / 2000, T) :-
+    ego(Ego), at(W, Ego, _, _, _, V, T), lane_change_task(W, T), V * 1000 > lc_max_decel * lc_horizon_ms.
+braking_travel(W, V * V / (2 * lc_max_decel), T) :-
+    ego(Ego), at(W, Ego, _, _, _, V, T), lane_change_task(W, T), V * 1000 <= lc_max_decel * lc_horizon_ms.
 
 % A free location on a target lane plainly out of reach is no candidate: the
 % vehicle behind it will be ahead of the reach, or the vehicle ahead of it

@@ -1,10 +1,11 @@
 % ============================================================================
 % tasks/takeover.lp -- the take-over task: events and fluents of Table 2.
 %
-% Input : automation_state/2, takeover_request/2, audio/2 (sensed), obs/4 of
+% Input : automation_state/2, takeover_request/2, time_until_odd_boundary/2,
+%         audio/2 (sensed), obs/4 of
 %         the driver view (ec/epistemic.lp), lane_of/4, next/4, first/4,
 %         last/4 (domain), was/4, first_frame/1 (ec/core.lp), ego/1.
-% Output: obs/4 of the world view; the events audio_signal_start,
+% Output: request_over/1, ego_lane_change/5, obs/4 of the world view; the events audio_signal_start,
 %         audio_signal_end, takeover_request_start, takeover_request_end,
 %         takeover_manual, takeover_automation, change_lane(E,L1,L2,Loc),
 %         appear(E), leave(E); the fluents automation, audio_signal,
@@ -16,10 +17,17 @@
 % lanes the driver believes the vehicles to be on.
 % ============================================================================
 
+%*! request_over(T)
+No take-over request is active at frame T: the vehicle withdrew it (takeover_request false), or it expired (the time until the ODD boundary ran out while it was still flagged).
+*%
+request_over(T) :- takeover_request(false, T).
+request_over(T) :- takeover_request(true, T), time_until_odd_boundary(Ms, T), Ms <= 0.
+
 % The sensors observe everything in the world view.
-obs(world, automation, B, T)       :- automation_state(B, T).
-obs(world, audio_signal, B, T)     :- audio(B, T).
-obs(world, takeover_request, B, T) :- takeover_request(B, T).
+obs(world, automation, B, T)          :- automation_state(B, T).
+obs(world, audio_signal, B, T)        :- audio(B, T).
+obs(world, takeover_request, true, T) :- takeover_request(true, T), not request_over(T).
+obs(world, takeover_request, false, T) :- request_over(T).
 
 %*! status(F)
 F is a true/false fluent that follows an observation of the vehicle or the HMI: automation, audio_signal, takeover_request.
@@ -59,10 +67,12 @@ initiates(W, takeover_request_start, curr_task(build_sit_aware), true, T) :-
     occurs_at(W, takeover_request_start, T), not obs(W, automation, false, T).
 
 %*! takeover_request_end
-Event: the take-over request is withdrawn or over.
+Event: the take-over request is withdrawn or expired. While the automation still drives, it ends the task of building situation awareness: no take-over is due any more.
 *%
 occurs_at(W, takeover_request_end, T) :- switch_off(W, takeover_request, T).
 initiates(W, takeover_request_end, takeover_request, false, T) :- occurs_at(W, takeover_request_end, T).
+terminates(W, takeover_request_end, curr_task(build_sit_aware), T) :-
+    occurs_at(W, takeover_request_end, T), not obs(W, automation, false, T).
 
 % A take-over request is active in view W at T (known before, or starting now).
 tor_active(W, T) :- was(W, takeover_request, true, T).
@@ -107,6 +117,10 @@ lane_switch(W, E, L1, L2, T) :- was(W, on_lane(E,L1), true, T), lane_of(W, E, L2
 occurs_at(W, change_lane(E,L1,L2,Loc), T) :- lane_switch(W, E, L1, L2, T), moved_into(W, E, L2, Loc, T).
 initiates(W, change_lane(E,L1,L2,Loc), on_lane(E,L2), true, T) :- occurs_at(W, change_lane(E,L1,L2,Loc), T).
 terminates(W, change_lane(E,L1,L2,Loc), on_lane(E,L1), T)      :- occurs_at(W, change_lane(E,L1,L2,Loc), T).
+%*! ego_lane_change(W,L1,L2,Loc,T)
+In view W the ego vehicle changed from lane L1 to lane L2 into location Loc at frame T (its change_lane event, for studies).
+*%
+ego_lane_change(W, L1, L2, Loc, T) :- occurs_at(W, change_lane(E,L1,L2,Loc), T), ego(E).
 % The ego vehicle's own lane change completes the lane-change task.
 terminates(W, change_lane(E,L1,L2,Loc), curr_task(change_lane), T) :- occurs_at(W, change_lane(E,L1,L2,Loc), T), ego(E).
 

@@ -24,7 +24,8 @@ gaze) or to a point of the road, and follows a vehicle as it moves (smooth pursu
 From the gaze ray the model derives, per vehicle, a fixation probability: a Gaussian of the angle
 between the ray and the vehicle's outline (``fovea_sigma_deg``), scaled by the AOI's peak
 probability (smaller through mirrors). ``fixation_time`` is the duration of the current fixation
-so far (ms) for vehicles with a probability of at least 0.5, else 0. Each fixation has its own
+so far (ms) for every vehicle it may be on (probability above 0), else 0: whether the driver
+looks at a vehicle is the KB's decision (its fixation threshold), not the eye tracker's. Each fixation has its own
 angular error (the tracker's accuracy, about 0.6 degrees), drawn once. Occlusion is not modelled.
 
 The same model decides when the driver takes over (the reaction time after the request) and
@@ -424,7 +425,7 @@ class DriverModel:
             prob = peak * math.exp(-0.5 * (off / sigma) ** 2)
             if prob < 0.01:
                 prob = 0.0
-            out[o.id] = (prob, elapsed if prob >= 0.5 else 0)
+            out[o.id] = (prob, elapsed if prob > 0.0 else 0)
         return GazeSample(origin, direction, fix.aoi, fix.target, out)
 
 

@@ -11,7 +11,7 @@ sensed("b",-1,30000,-160,3000,1).
 sensed("c",-1,40000,-160,3000,1).
 was(driver,known("b"),true,1). was(driver,last_sensed("b"),500,1).
 predicted("b",-1,29000,-160,3000,1).
-fixation("c",90,100,1).
+fixation("c",900000,1). fixation_time("c",100,1).
 row_first(-1,r("ego",sensed),1).
 row_next(-1,r("ego",sensed),r("a",sensed),1).
 row_next(-1,r("a",sensed),r("b",predicted),1).

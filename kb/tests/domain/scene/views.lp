@@ -11,7 +11,7 @@ sensed("c",-2,30000,-480,3000,1).
 % b is in memory (known at frame 0), predicted at 19500 on lane -1; a is fixated now; c is not known.
 was(driver,known("b"),true,1). was(driver,last_sensed("b"),500,1).
 predicted("b",-1,19500,-160,3000,1).
-fixation("a",90,120,1). fixation("c",30,100,1).
+fixation("a",900000,1). fixation_time("a",120,1). fixation("c",300000,1). fixation_time("c",100,1).
 row_first(-2,r("ego",sensed),1). row_next(-2,r("ego",sensed),r("c",sensed),1).
 row_first(-1,r("a",sensed),1). row_next(-1,r("a",sensed),r("b",predicted),1). row_next(-1,r("b",predicted),r("b",sensed),1).
 % must: in_view(world,r("a",sensed),1)

@@ -7,8 +7,8 @@ sensed("ego",-2,10000,-480,3000,1).
 sensed("a",-1,12000,-160,3000,1).
 sensed("b",-1,20000,-160,3000,1).
 sensed("c",-2,30000,-480,3000,1).
-fixation("a",90,150,1).
-fixation("b",40,300,1).
+fixation("a",900000,1). fixation_time("a",150,1).
+fixation("b",400000,1). fixation_time("b",300,1).
 was(driver,known("c"),true,1). was(driver,perceived("c"),true,1).
 was(driver,last_sensed("c"),1000,1). was(driver,on_lane("c",-2),true,1).
 predicted("c",-2,29900,-480,3000,1).

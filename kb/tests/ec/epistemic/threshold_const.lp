@@ -5,7 +5,7 @@ lane(-1).
 ego("ego"). dimension("ego",480,190). dimension("a",450,180).
 sensed("ego",-1,10000,-160,3000,1).
 sensed("a",-1,12000,-160,3000,1).
-fixation("a",90,150,1).
+fixation("a",900000,1). fixation_time("a",150,1).
 row_first(-1,r("ego",sensed),1). row_next(-1,r("ego",sensed),r("a",sensed),1).
 % must: vehicle(world,"a",1)
 % must_not: sense("a",1)

@@ -6,7 +6,7 @@ lane(-1). lane(-2).
 ego("ego"). dimension("ego",480,190). dimension("a",450,180).
 sensed("ego",-2,10000,-480,3000,1). sensed("ego",-2,10150,-480,3000,2).
 sensed("a",-1,12000,-160,3000,1).   sensed("a",-1,12150,-160,3000,2).
-fixation("a",90,150,1). fixation("a",90,200,2).
+fixation("a",900000,1). fixation_time("a",150,1). fixation("a",900000,2). fixation_time("a",200,2).
 was(driver,known("a"),true,2). was(driver,perceived("a"),true,2).
 was(driver,last_sensed("a"),2000,2). was(driver,on_lane("a",-1),true,2).
 predicted("a",-1,12150,-160,3000,2).

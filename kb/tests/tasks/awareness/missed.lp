@@ -11,7 +11,7 @@ was(driver,takeover_request,false,1).
 sensed("ego",-2,10000,-480,2500,1).
 row_first(-2,r("ego",sensed),1).
 % must: possible(world,change_lane("ego",-2,-1,empty(-1)),1)
-% must: divergence(missed_lane_change,change_lane("ego",-2,-1,empty(-1)),30,1)
+% must: divergence(missed_lane_change,change_lane(-2,-1,empty(-1)),30,1)
 % must: score(l3,0,1)
 % must: score(l1,1000,1)
 % must: score(l2,1000,1)

@@ -12,6 +12,6 @@ sensed("a",-1,10000,-160,2500,1).
 row_first(-2,r("ego",sensed),1). row_first(-1,r("a",sensed),1).
 % must: possible(driver,change_lane("ego",-2,-1,empty(-1)),1)
 % must: unchecked(change_lane("ego",-2,-1,empty(-1)),1)
-% must: divergence(impossible_lane_change,change_lane("ego",-2,-1,empty(-1)),58,1)
+% must: divergence(impossible_lane_change,change_lane(-2,-1,empty(-1)),58,1)
 % must: divergence(unperceived_vehicle,"a",90,1)
-% must_not: divergence(impossible_lane_change,change_lane("ego",-2,-1,empty(-1)),100,1)
+% must_not: divergence(impossible_lane_change,change_lane(-2,-1,empty(-1)),100,1)

@@ -2,7 +2,8 @@
 % u never looked at (left lane, next in line): unperceived, 60 + 20 + 10;
 % f seen before but forgotten (same lane, next): forgotten, 55 + 10 + 10;
 % w believed on -1 but on -3 (a target lane, next behind): wrong_lane, 50 + 20 + 10;
-% p believed 60 m behind where it is (left lane, second in line): position_error, 40 + 20 + 9;
+% p believed 60 m behind where it is (left lane: second in line, first in the driver's
+%   mind, which weighs most): position_error, 40 + 20 + 10;
 % far is 250 m ahead: not task relevant, no divergence.
 now(1). step(0,1). clock(1,1000).
 lane(-1). lane(-2). lane(-3).
@@ -29,7 +30,8 @@ row_first(-3,r("w",sensed),1).
 % must: divergence(unperceived_vehicle,"u",90,1)
 % must: divergence(forgotten_vehicle,"f",75,1)
 % must: divergence(wrong_lane,"w",80,1)
-% must: divergence(position_error,"p",69,1)
+% must: divergence(position_error,"p",70,1)
+% must_not: divergence(position_error,"p",69,1)
 % must: score(l1,500,1)
 % must_not: relevant("far",1)
 % must_not: divergence(unperceived_vehicle,"far",60,1)

@@ -5,7 +5,7 @@ ego("ego"). dimension("ego",480,190). dimension("v",450,180).
 sensed("ego",-2,10000,-480,3000,4).
 sensed("v",-2,20300,-480,3000,4).
 predicted("v",-1,20300,-160,3000,4).
-fixation("v",95,80,4).
+fixation("v",950000,4). fixation_time("v",80,4).
 was(world,on_lane("v",-2),true,4). was(world,on_lane("ego",-2),true,4).
 was(driver,on_lane("v",-1),true,4). was(driver,on_lane("ego",-2),true,4).
 was(driver,known("v"),true,4). was(driver,perceived("v"),true,4). was(driver,last_sensed("v"),1000,4).
