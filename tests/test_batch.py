@@ -36,8 +36,13 @@ def test_summary_has_a_row_per_drive_and_the_broken_one_failed(study):
     assert study["code"] == 1  # one drive failed; the others were still assessed
     df = pd.read_parquet(study["out"] / "summary.parquet")
     csv = pd.read_csv(study["out"] / "summary.csv")
-    assert list(df.columns) == batch.SUMMARY_COLUMNS
-    assert list(csv.columns) == batch.SUMMARY_COLUMNS
+    columns, score_columns, kind_columns = batch.summary_columns(
+        [{c: None for c in df.columns}])
+    assert list(df.columns) == list(csv.columns) == columns
+    assert list(df.columns[:len(batch.BASE_COLUMNS)]) == batch.BASE_COLUMNS
+    # the KB's three levels, and a column per divergence kind that occurred
+    assert score_columns == ["l1_min", "l1_mean", "l2_min", "l2_mean", "l3_min", "l3_mean"]
+    assert kind_columns and all(c.startswith("div_") for c in kind_columns)
     assert len(df) == len(csv) == 4
     assert sorted(df["drive"]) == ["broken_000", "drive_000", "drive_001", "drive_002"]
     bad = df[df["drive"] == "broken_000"].iloc[0]
@@ -71,7 +76,7 @@ def test_take_over_metrics_match_the_input(study, seed):
     assert row["relevant_fixated"] == sum(v is not None for v in times.values())
     kinds = json.loads(row["divergence_kinds"])
     assert sum(kinds.values()) == row["divergences"]
-    assert all(row[f"div_{k}"] == kinds.get(k, 0) for k in batch.DIVERGENCE_KINDS)
+    assert all(row[c] == kinds.get(c[4:], 0) for c in df.columns if c.startswith("div_"))
     assert row["lane_change_in_projection"] in (True, False)
 
 
@@ -93,26 +98,26 @@ def test_per_frame_files(study):
 
 
 def _frame(t, tor=False, events=(), lanes=None, fixated=(), world_lc=(), driver_lc=(), levels=(0.5, 0.5, 0.5),
-           divs=(), ego_x=0.0, xs=None):
-    return {"frame": int(round(t * 10)), "t": t, "tor": tor, "ego_x": ego_x, "x": xs or {},
+           divs=(), relevant=(), ego_lc=None):
+    return {"frame": int(round(t * 10)), "t": t, "tor": tor, "relevant": list(relevant), "ego_lc": ego_lc,
             "events": list(events), "lane": lanes or {}, "world_lc": list(world_lc), "driver_lc": list(driver_lc),
-            "fixated": list(fixated), "l1": levels[0], "l2": levels[1], "l3": levels[2], "divs": list(divs)}
+            "fixated": list(fixated), "scores": dict(zip(("l1", "l2", "l3"), levels)), "divs": list(divs)}
 
 
 def test_summarise_episode_definitions():
     lanes = {"a": "left", "b": "same", "c": "left", "far": None, "away": "right"}
-    xs = {"a": 10.0, "b": 50.0, "c": -20.0, "far": 5.0, "away": 150.0}
+    relevant = ["a", "b", "c"]        # the KB's relevant/2 at the TOR ("away" is out of range)
     lc = (-3, -2, "gap(c,a)")
     frames = [
-        _frame(0.0, lanes=lanes, xs=xs, fixated=["a"]),                      # before the TOR: not counted
-        _frame(1.0, tor=True, lanes=lanes, xs=xs, levels=(0.2, 0.1, 0.0),
+        _frame(0.0, lanes=lanes, fixated=["a"]),                      # before the TOR: not counted
+        _frame(1.0, tor=True, lanes=lanes, relevant=relevant, levels=(0.2, 0.1, 0.0),
                divs=[("unperceived_vehicle", "a"), ("unperceived_vehicle", "c")]),
-        _frame(1.5, tor=True, lanes=lanes, xs=xs, fixated=["b"], world_lc=[lc],
+        _frame(1.5, tor=True, lanes=lanes, fixated=["b"], world_lc=[lc],
                divs=[("unperceived_vehicle", "a")]),
-        _frame(2.0, tor=True, lanes=lanes, xs=xs, fixated=["a"], events=["takeover_manual"],
+        _frame(2.0, tor=True, lanes=lanes, fixated=["a"], events=["takeover_manual"],
                divs=[("impossible_lane_change", "change_lane(-3,-2,empty(-2))")]),
-        _frame(3.0, tor=True, lanes=lanes, xs=xs, events=["change_lane(ego,-3,-2,gap(c,a))"], levels=(1.0, 0.9, 1.0)),
-        _frame(4.0, tor=True, lanes=lanes, xs=xs, fixated=["c"], levels=(0.0, 0.0, 0.0)),  # after the window
+        _frame(3.0, tor=True, lanes=lanes, ego_lc=lc, levels=(1.0, 0.9, 1.0)),
+        _frame(4.0, tor=True, lanes=lanes, fixated=["c"], levels=(0.0, 0.0, 0.0)),  # after the window
     ]
     (row,) = batch.summarise(frames)
     assert row["tor_t"] == 1.0 and row["tor_frame"] == 10
@@ -145,5 +150,16 @@ def test_summarise_two_take_overs_no_lane_change_and_no_tor():
 def test_unique_drive_names(tmp_path):
     paths = [tmp_path / "a" / "drive.jsonl", tmp_path / "b" / "drive.jsonl", tmp_path / "x y.bag"]
     assert batch.drive_names(paths) == ["drive", "drive-2", "x_y"]
-    assert batch.parse_change_lane("change_lane(ego,-3,-2,empty(-2))") == (-3, -2, "empty(-2)")
-    assert batch.parse_change_lane("change_lane(v1,-3,-2,empty(-2))") is None
+
+
+def test_digest_reads_the_kb_outputs():
+    """The lane change, the relevance and the levels come from the assessment's structured KB output."""
+    a = {"frame": 3, "t": 0.3,
+         "world": {"events": ["change_lane(car0,-3,-2,empty(-2))"], "relations": [],
+                   "ego_lane_change": {"from": -3, "to": -2, "location": {"kind": "empty", "lane": -2}}},
+         "driver": {}, "awareness": {"l1": 0.5, "l2": 1.0, "l3": 0.0, "l9": 0.25, "relevant": ["v1"],
+                                     "divergences": [], "attention_target": None, "fixated": []}}
+    d = batch.digest({"automation": {"takeover_request": True}}, a)
+    assert d["ego_lc"] == (-3, -2, "empty(-2)")
+    assert d["relevant"] == ["v1"]
+    assert d["scores"] == {"l1": 0.5, "l2": 1.0, "l3": 0.0, "l9": 0.25}

@@ -76,6 +76,7 @@ def test_vehicle_colours_and_attention(tmp_path):
                   positions=[pos("v1", -2, 80.0, -5.25), pos("v2", -2, 112.0, -5.25)])
     assessment = {"frame": 0, "t": 0.0, "world": view, "driver": driver,
                   "awareness": {"l1": 0.5, "l2": 0.4, "l3": 1.0, "fixated": ["v1"], "attention_target": "v3",
+                                "vehicle_status": {"v1": "known", "v2": "wrong", "v3": "missed"},
                                 "divergences": [{"kind": "unperceived_vehicle", "element": "v3", "priority": 90},
                                                 {"kind": "position_error", "element": "v2", "priority": 40}]}}
     path = tmp_path / "one.mcap"

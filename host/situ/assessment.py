@@ -13,13 +13,13 @@ from .units import metres, score
 
 SymbolType = clingo.SymbolType
 
-# Reading a symbol's name costs a few microseconds through clingo's Python API, comparing two
-# symbols a fraction of that: the constants of the output vocabulary are looked up by symbol.
-CONSTANTS = {clingo.Function(n): n for n in (
-    "world", "driver", "ahead", "behind", "overlapping", "same", "left", "right", "true", "false",
-    "l1", "l2", "l3", "unperceived_vehicle", "forgotten_vehicle", "position_error", "wrong_lane",
-    "phantom_gap", "impossible_lane_change", "missed_lane_change")}
-_TEXTS: dict[clingo.Symbol, str] = {}   # fluents and events recur frame after frame
+# The host knows no kind, level, fluent or event of the KB: every term is decoded generically
+# (text/value below), so what a rule adds reaches the output. Reading a symbol's name costs a few
+# microseconds through clingo's Python API, a dictionary lookup by symbol a fraction of that:
+# term texts are cached (they recur frame after frame).
+_TEXTS: dict[clingo.Symbol, str] = {}
+TRUE = clingo.Function("true")
+FALSE = clingo.Function("false")
 
 
 def text(symbol: clingo.Symbol) -> str:
@@ -48,9 +48,11 @@ def _text(symbol: clingo.Symbol) -> str:
 
 
 def value(symbol: clingo.Symbol) -> Any:
-    constant = CONSTANTS.get(symbol)
-    if constant in ("true", "false"):
-        return constant == "true"
+    """A term as a JSON value: true/false as booleans, numbers as numbers, other terms as text."""
+    if symbol == TRUE:
+        return True
+    if symbol == FALSE:
+        return False
     if symbol.type == SymbolType.Number:
         return symbol.number
     return text(symbol)
@@ -104,6 +106,7 @@ class View:
     events: list[str] = field(default_factory=list)
     lane_changes: list[LaneChange] = field(default_factory=list)
     positions: list[Position] = field(default_factory=list)
+    ego_lane_change: dict | None = None    # the ego's change_lane event in this frame, structured
 
     def to_dict(self) -> dict:
         return {
@@ -114,6 +117,7 @@ class View:
             "events": self.events,
             "lane_changes": [c.to_dict() for c in self.lane_changes],
             "positions": [asdict(p) for p in self.positions],
+            "ego_lane_change": self.ego_lane_change,
         }
 
 
@@ -126,17 +130,33 @@ class Divergence:
 
 @dataclass
 class Awareness:
-    l1: float = 1.0
-    l2: float = 1.0
-    l3: float = 1.0
+    """The comparison: the scores of every level the KB defines (score/3: l1, l2, l3, ...), the
+    divergences, the attention target, and per vehicle what the driver makes of it."""
+    scores: dict[str, float] = field(default_factory=dict)
     divergences: list[Divergence] = field(default_factory=list)
     attention_target: str | None = None
     fixated: list[str] = field(default_factory=list)
+    relevant: list[str] = field(default_factory=list)
+    vehicle_status: dict[str, str] = field(default_factory=dict)
+
+    # The paper's three levels, for the host API (None when the KB gives no such score).
+    @property
+    def l1(self) -> float | None:
+        return self.scores.get("l1")
+
+    @property
+    def l2(self) -> float | None:
+        return self.scores.get("l2")
+
+    @property
+    def l3(self) -> float | None:
+        return self.scores.get("l3")
 
     def to_dict(self) -> dict:
-        return {"l1": self.l1, "l2": self.l2, "l3": self.l3,
+        return {**self.scores,
                 "divergences": [asdict(d) for d in self.divergences],
-                "attention_target": self.attention_target, "fixated": self.fixated}
+                "attention_target": self.attention_target, "fixated": self.fixated,
+                "relevant": self.relevant, "vehicle_status": self.vehicle_status}
 
 
 @dataclass
@@ -177,24 +197,29 @@ def _location(loc: clingo.Symbol) -> dict:
 
 
 def element_text(element: clingo.Symbol) -> str:
-    if element.type == SymbolType.String:
-        return element.string
-    if element.name == "change_lane":   # change_lane(ego,L1,L2,Loc) -> change_lane(L1,L2,Loc)
-        _, l1, l2, loc = element.arguments
-        return f"change_lane({text(l1)},{text(l2)},{text(loc)})"
+    """A divergence element as the contract writes it: a vehicle id, gap(v1,v3), change_lane(-2,-1,gap(v1,v3))."""
     return text(element)
 
 
 def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tuple[float, float]]) -> Assessment:
-    views = {"world": View(), "driver": View()}
+    """The assessment from a model's shown atoms (kb.HOST_SHOW), decoded by position: the view is
+    the first argument of a scene atom; kinds, levels, fluents and events are decoded generically."""
+    views: dict[str, View] = {"world": View(), "driver": View()}
+
+    def view_of(w: clingo.Symbol) -> View:
+        name = text(w)
+        view = views.get(name)
+        if view is None:
+            view = views[name] = View()
+        return view
+
     frame_symbol = clingo.Number(frame)
     stations: dict[tuple[str, str], int] = {}
     for w, e, lane, x, y, v in model.get("at"):
         eid = e.string
-        wn = CONSTANTS[w]
-        stations[(wn, eid)] = x.number
+        stations[(text(w), eid)] = x.number
         length, width = dimensions.get(eid, (0.0, 0.0))
-        view = views[wn]
+        view = view_of(w)
         view.positions.append(Position(eid, lane.number, metres(x.number), metres(y.number),
                                        metres(v.number), length, width))
         if eid != ego:
@@ -202,40 +227,44 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
 
     lanes: dict[tuple[str, clingo.Symbol], int] = {}
     for w, g, lane in model.get("gap_lane"):
-        lanes[(CONSTANTS[w], g)] = lane.number
+        lanes[(text(w), g)] = lane.number
     for w, g, size in model.get("gap_size"):
         rear, front = g.arguments
-        wn = CONSTANTS[w]
-        views[wn].gaps.append(Gap(lanes[(wn, g)], rear.string, front.string, metres(size.number)))
+        wn = text(w)
+        view_of(w).gaps.append(Gap(lanes[(wn, g)], rear.string, front.string, metres(size.number)))
 
     rel: dict[tuple[str, str], dict] = {}
     for name in ("rel_long", "rel_lane", "rel_order"):
+        key = name[4:]
         for w, e, r in model.get(name):
-            entry = rel.setdefault((CONSTANTS[w], e.string), {"long": None, "lane": None, "order": None})
-            key = name[4:]
-            entry[key] = r.number if key == "order" else CONSTANTS[r]
+            entry = rel.setdefault((text(w), e.string), {"long": None, "lane": None, "order": None})
+            entry[key] = r.number if key == "order" else text(r)
     for (w, eid), entry in rel.items():
         views[w].relations.append(Relation(eid, entry["long"], entry["lane"], entry["order"]))
 
     for w, f, v in model.get("holds_at"):
-        views[CONSTANTS[w]].fluents.append({"fluent": text(f), "value": value(v)})
-    fixated = []
+        view_of(w).fluents.append({"fluent": text(f), "value": value(v)})
     for w, e in model.get("occurs_at"):
-        event = text(e)
-        views[CONSTANTS[w]].events.append(event)
-        if CONSTANTS[w] == "driver" and event.startswith("sense("):
-            fixated.append(e.arguments[0].string)
+        view_of(w).events.append(text(e))
+    for w, l1, l2, loc in model.get("ego_lane_change"):
+        view_of(w).ego_lane_change = {"from": l1.number, "to": l2.number, "location": _location(loc)}
+    fixated = sorted(e.string for (e,) in model.get("sense"))
 
     for w, c in model.get("possible"):
         _, l1, l2, loc = c.arguments
         target = model.assignment.get(clingo.Function("target", [w, c, frame_symbol]))
-        views[CONSTANTS[w]].lane_changes.append(LaneChange(
+        view_of(w).lane_changes.append(LaneChange(
             l1.number, l2.number, _location(loc), None if target is None else metres(target)))
 
-    divergences = [Divergence(CONSTANTS[kind], element_text(element), priority.number)
-                   for kind, element, priority in model.get("divergence")]
-    divergences.sort(key=lambda d: (-d.priority, d.kind, d.element))
-    scores = {CONSTANTS[level]: score(permille.number) for level, permille in model.get("score")}
+    # Highest priority first; equal priorities in clingo's term order of (kind, element), the
+    # order in which the KB's attention_target/2 takes the first.
+    found = sorted(model.get("divergence"), key=lambda d: (-d[2].number, d[0], d[1]))
+    divergences = [Divergence(text(kind), element_text(element), priority.number)
+                   for kind, element, priority in found]
+    scores = dict(sorted((text(level), score(permille.number)) for level, permille in model.get("score")))
+    targets = [element_text(x) for (x,) in model.get("attention_target")]
+    relevant = sorted(e.string for (e,) in model.get("relevant"))
+    status = dict(sorted((e.string, text(s)) for e, s in model.get("vehicle_status")))
 
     for w, view in views.items():
         view.entities.sort()
@@ -248,9 +277,8 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
         view.positions.sort(key=lambda p: p.id)
 
     awareness = Awareness(
-        l1=scores.get("l1", 1.0), l2=scores.get("l2", 1.0), l3=scores.get("l3", 1.0),
-        divergences=divergences,
-        attention_target=divergences[0].element if divergences else None,
-        fixated=sorted(fixated),
+        scores=scores, divergences=divergences,
+        attention_target=targets[0] if targets else None,
+        fixated=fixated, relevant=relevant, vehicle_status=status,
     )
     return Assessment(frame, t, views["world"], views["driver"], awareness)

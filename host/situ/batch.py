@@ -11,13 +11,16 @@ frame where it was false (or at the first frame) and lasts until the next such f
 the drive. Per episode (times in seconds after the TOR):
 
 - ``takeover_time``: TOR -> the first frame whose world events contain ``takeover_manual``;
-- ``lane_change_time``: TOR -> the first world event ``change_lane(ego,L1,L2,Loc)``;
+- ``lane_change_time``: TOR -> the first frame with the ego car's lane change in the world view
+  (the KB's ``ego_lane_change``, structured in the output, whatever the ego car's id);
 - ``left_lane_fixation_time``: TOR -> the first frame at which the driver fixated (awareness
   ``fixated``) a vehicle whose world relation lane is ``left``;
-- ``relevant_fixation_times``: per task-relevant vehicle (world relation lane same/left/right and
-  within ``RELEVANT_RANGE`` metres of the ego car at the TOR) the time to its first fixation
-  (JSON object, null for never), with their count, mean and max;
-- L1/L2/L3 minimum and mean, and the divergences (distinct kind/element pairs, counts per kind)
+- ``relevant_fixation_times``: per task-relevant vehicle at the TOR (the KB's ``relevant/2``, the
+  output's ``awareness.relevant``; tuned with ``-c relevance_ahead_cm=...``) the time to its first
+  fixation (JSON object, null for never), with their count, mean and max;
+- per score level of the KB (every number in ``awareness``: l1, l2, l3 and any a rule adds) the
+  minimum and mean, and the divergences (distinct kind/element pairs, counts per kind: a column
+  ``div_<kind>`` for every kind that occurs in the study)
   over the window from the TOR frame to the lane-change frame (both included; to the end of the
   episode when there is no lane change);
 - ``lane_change_in_projection``: the executed change's from/to lanes were among the world
@@ -40,18 +43,10 @@ from collections import Counter
 from pathlib import Path
 from typing import Any, Iterable
 
-RELEVANT_RANGE = 100.0  # metres from the ego car (centre to centre) for a task-relevant vehicle
 RECORDING_SUFFIXES = (".jsonl", ".ndjson", ".bag", ".mcap", ".db3")
-DIVERGENCE_KINDS = (
-    "unperceived_vehicle",
-    "forgotten_vehicle",
-    "position_error",
-    "wrong_lane",
-    "phantom_gap",
-    "impossible_lane_change",
-    "missed_lane_change",
-)
-SUMMARY_COLUMNS = [
+# The fixed columns; the score levels (<level>_min, <level>_mean) and the divergence kinds
+# (div_<kind>) come from what the KB derives (see summary_columns).
+BASE_COLUMNS = [
     "drive", "path", "status", "error", "frames", "duration",
     "tor_index", "tor_frame", "tor_t",
     "takeover_t", "takeover_time",
@@ -61,14 +56,11 @@ SUMMARY_COLUMNS = [
     "relevant_vehicles", "relevant_fixated", "relevant_fixation_mean", "relevant_fixation_max",
     "relevant_fixation_times",
     "window_start_t", "window_end_t", "window_frames",
-    "l1_min", "l1_mean", "l2_min", "l2_mean", "l3_min", "l3_mean",
     "divergences", "divergence_frames", "divergence_kinds",
-    *[f"div_{k}" for k in DIVERGENCE_KINDS],
 ]
 _INT_COLUMNS = [
     "frames", "tor_index", "tor_frame", "lane_change_from", "lane_change_to", "relevant_vehicles",
     "relevant_fixated", "window_frames", "divergences", "divergence_frames",
-    *[f"div_{k}" for k in DIVERGENCE_KINDS],
 ]
 _BOOL_COLUMNS = [
     "lane_change_in_projection", "lane_change_location_in_projection", "lane_change_in_driver_projection",
@@ -76,7 +68,6 @@ _BOOL_COLUMNS = [
 _STR_COLUMNS = [
     "drive", "path", "status", "error", "lane_change_location", "relevant_fixation_times", "divergence_kinds",
 ]
-_CHANGE_LANE = re.compile(r"^change_lane\(\s*ego\s*,\s*(-?\d+)\s*,\s*(-?\d+)\s*(?:,\s*(.*))?\)$")
 
 
 # --------------------------------------------------------------------------- inputs
@@ -143,12 +134,11 @@ def _location_str(loc: Any, to: Any = None) -> str | None:
     return str(kind)
 
 
-def parse_change_lane(event: str) -> tuple[int, int, str | None] | None:
-    """(from, to, location) of an ego lane-change event string, else None."""
-    m = _CHANGE_LANE.match(event.replace(" ", ""))
-    if not m:
-        return None
-    return int(m.group(1)), int(m.group(2)), (m.group(3) or None)
+def scores(awareness: dict) -> dict[str, float]:
+    """The score levels of an assessment's awareness: its numeric entries (l1, l2, l3, and any
+    level a rule of the KB adds; booleans are not scores)."""
+    return {k: v for k, v in awareness.items()
+            if isinstance(v, (int, float)) and not isinstance(v, bool)}
 
 
 def digest(record: dict, assessment: dict) -> dict:
@@ -156,30 +146,24 @@ def digest(record: dict, assessment: dict) -> dict:
     world = assessment.get("world") or {}
     driver = assessment.get("driver") or {}
     aw = assessment.get("awareness") or {}
-    ego = record.get("ego") or {}
-    ego_pos = ego.get("position") or [None]
-    xs = {v.get("ID"): (v.get("position") or [None])[0] for v in record.get("vehicles") or []}
-    if not xs:  # fall back to the world view's positions
-        xs = {p.get("id"): p.get("x") for p in world.get("positions") or []}
-
     def changes(view: dict) -> list[tuple[int, int, str | None]]:
         return [(c.get("from"), c.get("to"), _location_str(c.get("location"), c.get("to")))
                 for c in view.get("lane_changes") or []]
 
+    change = world.get("ego_lane_change")
     return {
         "frame": assessment.get("frame"),
         "t": float(assessment.get("t", record.get("t", 0.0))),
         "tor": bool((record.get("automation") or {}).get("takeover_request")),
-        "ego_x": ego_pos[0],
-        "x": xs,
         "events": list(world.get("events") or []),
+        "ego_lc": None if not change else (change.get("from"), change.get("to"),
+                                           _location_str(change.get("location"), change.get("to"))),
         "lane": {r.get("id"): r.get("lane") for r in world.get("relations") or []},
+        "relevant": list(aw.get("relevant") or []),
         "world_lc": changes(world),
         "driver_lc": changes(driver),
         "fixated": list(aw.get("fixated") or []),
-        "l1": aw.get("l1"),
-        "l2": aw.get("l2"),
-        "l3": aw.get("l3"),
+        "scores": scores(aw),
         "divs": [(d.get("kind"), d.get("element")) for d in aw.get("divergences") or []],
     }
 
@@ -199,10 +183,10 @@ def _stats(values: list[Any]) -> tuple[float | None, float | None]:
 
 
 def _empty_row() -> dict:
-    return {c: None for c in SUMMARY_COLUMNS}
+    return {c: None for c in BASE_COLUMNS}
 
 
-def summarise(digests: list[dict], *, relevant_range: float = RELEVANT_RANGE) -> list[dict]:
+def summarise(digests: list[dict]) -> list[dict]:
     """The summary rows of one drive (one per take-over episode, or one for a drive without a TOR)."""
     n = len(digests)
     base = _empty_row()
@@ -227,15 +211,7 @@ def summarise(digests: list[dict], *, relevant_range: float = RELEVANT_RANGE) ->
         if take is not None:
             row.update(takeover_t=_r(take["t"]), takeover_time=_r(take["t"] - t0))
 
-        lc_at, lc = None, None
-        for j, d in enumerate(episode):
-            for ev in d["events"]:
-                parsed = parse_change_lane(ev) if isinstance(ev, str) else None
-                if parsed:
-                    lc_at, lc = j, parsed
-                    break
-            if lc:
-                break
+        lc_at, lc = next(((j, d["ego_lc"]) for j, d in enumerate(episode) if d["ego_lc"]), (None, None))
         window = episode[: lc_at + 1] if lc_at is not None else episode
         if lc is not None:
             d = episode[lc_at]
@@ -260,13 +236,7 @@ def summarise(digests: list[dict], *, relevant_range: float = RELEVANT_RANGE) ->
         if left is not None:
             row["left_lane_fixation_time"] = _r(left["t"] - t0)
 
-        tor = digests[i]
-        ego_x = tor["ego_x"]
-        relevant = sorted(
-            v for v, lane in tor["lane"].items()
-            if lane in ("same", "left", "right")
-            and (ego_x is None or tor["x"].get(v) is None or abs(tor["x"][v] - ego_x) <= relevant_range)
-        )
+        relevant = sorted(digests[i]["relevant"])
         times: dict[str, float | None] = {v: None for v in relevant}
         for d in episode:
             for v in d["fixated"]:
@@ -289,15 +259,16 @@ def _window_stats(row: dict, window: list[dict]) -> None:
     if not window:
         return
     row.update(window_start_t=_r(window[0]["t"]), window_end_t=_r(window[-1]["t"]), window_frames=len(window))
-    for level in ("l1", "l2", "l3"):
-        row[f"{level}_min"], row[f"{level}_mean"] = _stats([d[level] for d in window])
+    levels = sorted({level for d in window for level in d["scores"]})
+    for level in levels:
+        row[f"{level}_min"], row[f"{level}_mean"] = _stats([d["scores"].get(level) for d in window])
     distinct = sorted({(k, e) for d in window for k, e in d["divs"]}, key=lambda p: (str(p[0]), str(p[1])))
     kinds = Counter(k for k, _ in distinct)
     row["divergences"] = len(distinct)
     row["divergence_frames"] = sum(len(d["divs"]) for d in window)
     row["divergence_kinds"] = json.dumps(dict(sorted(kinds.items())), sort_keys=True)
-    for k in DIVERGENCE_KINDS:
-        row[f"div_{k}"] = kinds.get(k, 0)
+    for k, n in kinds.items():
+        row[f"div_{k}"] = n
 
 
 def error_row(name: str, path: str, error: str, frames: int = 0) -> dict:
@@ -306,19 +277,32 @@ def error_row(name: str, path: str, error: str, frames: int = 0) -> dict:
     return row
 
 
+def summary_columns(rows: list[dict]) -> tuple[list[str], list[str], list[str]]:
+    """(all columns, the score columns, the divergence-kind columns) of these rows: the fixed
+    columns, then <level>_min/<level>_mean for every score level and div_<kind> for every
+    divergence kind the KB derived in the study (sorted)."""
+    seen = {c for row in rows for c in row}
+    levels = sorted({c[:-4] for c in seen if c.endswith("_min") and f"{c[:-4]}_mean" in seen})
+    score_columns = [f"{level}_{stat}" for level in levels for stat in ("min", "mean")]
+    kind_columns = sorted(c for c in seen if c.startswith("div_"))
+    return BASE_COLUMNS + score_columns + kind_columns, score_columns, kind_columns
+
+
 def summary_frame(rows: list[dict]):
-    """The rows as a pandas DataFrame with the fixed columns and types."""
+    """The rows as a pandas DataFrame with typed columns (kinds that a drive did not show count 0)."""
     import pandas as pd
 
-    df = pd.DataFrame(rows, columns=SUMMARY_COLUMNS)
-    for c in _INT_COLUMNS:
+    columns, _, kind_columns = summary_columns(rows)
+    filled = [{**{k: (0 if row.get("status") == "ok" else None) for k in kind_columns}, **row} for row in rows]
+    df = pd.DataFrame(filled, columns=columns)
+    for c in _INT_COLUMNS + kind_columns:
         df[c] = df[c].astype("Int64")
     for c in _BOOL_COLUMNS:
         df[c] = df[c].astype("boolean")
     for c in _STR_COLUMNS:
         df[c] = df[c].astype("string")
-    for c in SUMMARY_COLUMNS:
-        if c not in _INT_COLUMNS + _BOOL_COLUMNS + _STR_COLUMNS:
+    for c in columns:
+        if c not in _INT_COLUMNS + kind_columns + _BOOL_COLUMNS + _STR_COLUMNS:
             df[c] = df[c].astype("float64")
     return df
 
@@ -356,7 +340,6 @@ def assess_drive(
     name: str,
     out_dir: str,
     config: Any = None,
-    relevant_range: float = RELEVANT_RANGE,
 ) -> dict:
     """Assess one recording; write DIR/drives/<name>.jsonl; return its summary rows.
 
@@ -379,7 +362,7 @@ def assess_drive(
                 d = a.to_dict()
                 out.write(a.to_json() + "\n")
                 digests.append(digest(record, d))
-        rows = summarise(digests, relevant_range=relevant_range)
+        rows = summarise(digests)
         partial.replace(final)
     except Exception as err:  # noqa: BLE001 - a failed drive is a row, not a failed study
         rows = [error_row(name, str(path), _error_text(err), frames=len(digests))]
@@ -453,7 +436,6 @@ def run_on_client(
     *,
     config: Any = None,
     progress: bool = True,
-    relevant_range: float = RELEVANT_RANGE,
 ) -> list[dict]:
     """Submit one task per drive to `client`; return the drives' results in input order."""
     from distributed import as_completed
@@ -461,7 +443,7 @@ def run_on_client(
     token = uuid.uuid4().hex[:8]
     futures = {
         client.submit(
-            assess_drive, str(p), name, str(out_dir), config, relevant_range,
+            assess_drive, str(p), name, str(out_dir), config,
             key=f"assess-{name}-{token}", pure=False,
         ): (str(p), name)
         for p, name in zip(paths, names)
@@ -486,7 +468,6 @@ def run_batch(
     scheduler: str | None = None,
     config: Any = None,
     progress: bool = True,
-    relevant_range: float = RELEVANT_RANGE,
 ):
     """Assess every recording, write DIR/drives/*.jsonl, DIR/summary.{parquet,csv} and
     DIR/batch.json (run metadata and timings); return the summary DataFrame."""
@@ -501,7 +482,6 @@ def run_batch(
         n_workers = len(client.scheduler_info(n_workers=-1).get("workers", {}))
         results = run_on_client(
             client, paths, names, out, config=config, progress=progress,
-            relevant_range=relevant_range,
         )
     wall = time.perf_counter() - started
     df = write_summary([row for r in results for row in r["rows"]], out)

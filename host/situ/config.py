@@ -27,6 +27,8 @@ class Config:
                 raise ValueError(f"not a KB constant name: {name!r}")
             if isinstance(value, bool) or not isinstance(value, int):
                 raise ValueError(f"KB constant {name} must be an integer, got {value!r}")
+        from .kb import check_consts   # a name the KB does not know is an error, with the close names
+        check_consts(self.consts)
 
     def clingo_args(self) -> list[str]:
         args = []

@@ -8,6 +8,7 @@ program text.
 
 from __future__ import annotations
 
+import difflib
 import itertools
 import os
 import re
@@ -31,8 +32,12 @@ def main_file() -> Path:
 # What the host drains from a model (main.lp's #show serves the command line): each atom is shown
 # as a tuple (name, arguments without the frame), so the host reads the name by comparing one
 # symbol instead of decoding it, and never unpacks an atom twice.
+# These are the KB's output interface (documented in docs/KB.md): the contract's structure, not its
+# vocabulary; the kinds, levels, fluents and events inside them are decoded generically.
 HOST_SHOW = [("at", 7), ("rel_long", 4), ("rel_lane", 4), ("rel_order", 4), ("gap_size", 4), ("gap_lane", 4),
-             ("holds_at", 4), ("occurs_at", 3), ("possible", 3), ("divergence", 4), ("score", 3)]
+             ("holds_at", 4), ("occurs_at", 3), ("possible", 3), ("divergence", 4), ("score", 3),
+             ("attention_target", 2), ("relevant", 2), ("vehicle_status", 3), ("ego_lane_change", 5),
+             ("sense", 2), ("memory", 3)]
 _SHOWS = (ast.ASTType.ShowSignature, ast.ASTType.ShowTerm)
 
 
@@ -116,3 +121,17 @@ def kb_constants() -> dict[str, int]:
         for name, value in _CONST.findall(file.read_text(encoding="utf-8")):
             consts[name] = int(value)
     return consts
+
+
+class UnknownConstant(ValueError):
+    """A -c NAME=VALUE names no #const of the KB."""
+
+
+def check_consts(consts: dict[str, int]) -> None:
+    """Every name must be a #const of the KB (clingo would silently ignore an unknown -c)."""
+    known = kb_constants()
+    for name in sorted(consts):
+        if name not in known:
+            close = difflib.get_close_matches(name, list(known), n=5, cutoff=0.6)
+            hint = f"; did you mean {', '.join(close)}?" if close else f"; the KB's constants: {', '.join(sorted(known))}"
+            raise UnknownConstant(f"-c {name}: the knowledge base has no #const {name}{hint}")

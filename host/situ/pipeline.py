@@ -14,11 +14,11 @@ from typing import Iterable, Iterator
 
 import clingo
 
-from .assessment import CONSTANTS, Assessment, drain, text
+from .assessment import Assessment, drain
 from .config import Config
 from .facts import Symbols, frame_symbols
 from .frame import Frame, FrameError, Road, is_road_record, parse_frame, parse_road
-from .kb import kb_constants
+from .kb import check_consts
 from .memory import Memory
 from .perception import Perception
 from .reasoner import Late, Reasoner
@@ -32,9 +32,9 @@ class Assessor:
         self.config = config or Config()
         self.source = source
         self.road = road
-        consts = {**kb_constants(), **self.config.consts}
+        check_consts(self.config.consts)
         self.reasoner = Reasoner(self.config.clingo_args(), statistics=statistics)
-        self.perception = Perception(self.config.gaze_accuracy_deg, consts["fixation_threshold"] / 100)
+        self.perception = Perception(self.config.gaze_accuracy_deg)
         self.memory = Memory(self.config.process_noise, self.config.measurement_noise)
         self.symbols = Symbols()
         self.carried: list[list[clingo.Symbol]] = []   # (view, fluent, value) of the previous frame
@@ -70,7 +70,7 @@ class Assessor:
         self.memory.predict(frame.t)
         remembered = self.memory.rows()
         facts = frame_symbols(frame, self.road, frame.index, self.previous_frame, remembered,
-                              fixations, self.carried, self.symbols)
+                              fixations, self.carried, self.symbols, self.previous_t)
         t1 = time.perf_counter()
         budget = None if self.config.budget_ms is None else self.config.budget_ms / 1000 - (t1 - t0)
         try:
@@ -97,27 +97,19 @@ class Assessor:
         return assessment
 
     def _carry(self, model, frame: Frame) -> None:
-        """Keep the fluents for the next frame and bring the memory in line with the KB."""
+        """Keep the fluents for the next frame and bring the memory in line with the KB: a filter
+        is set to the sensed state at each sense(E) and lives while memory(E,L) holds."""
         self.carried = model.get("holds_at")
-        known: set[str] = set()
-        lanes: dict[str, int] = {}
-        for w, f, v in self.carried:
-            if CONSTANTS[w] != "driver":
-                continue
-            fluent = text(f)
-            if fluent.startswith("known("):
-                known.add(f.arguments[0].string)
-            elif fluent.startswith("on_lane("):
-                lanes[f.arguments[0].string] = f.arguments[1].number
         vehicles = {v.id: v for v in frame.vehicles}
-        for w, e in model.get("occurs_at"):
-            if CONSTANTS[w] == "driver" and text(e).startswith("sense("):
-                v = vehicles[e.arguments[0].string]
-                self.memory.update(v.id, (v.position[0], v.position[1]), (v.velocities[0], v.velocities[1]),
-                                   v.type, v.dimension[0], v.dimension[1], v.lane)
-        for eid, lane in lanes.items():
-            self.memory.believe_lane(eid, lane)
-        self.memory.retain(known)
+        for (e,) in model.get("sense"):
+            v = vehicles[e.string]
+            self.memory.update(v.id, (v.position[0], v.position[1]), (v.velocities[0], v.velocities[1]),
+                               v.type, v.dimension[0], v.dimension[1], v.lane)
+        kept: set[str] = set()
+        for e, lane in model.get("memory"):
+            kept.add(e.string)
+            self.memory.believe_lane(e.string, lane.number)
+        self.memory.retain(kept)
 
     # -- state between processes (see isolated.py) --------------------------
 
@@ -129,7 +121,6 @@ class Assessor:
             "previous_frame": self.previous_frame, "previous_t": self.previous_t,
             "frames_seen": self.frames_seen, "last": self.last,
             "memory": (list(m.ids), [vars(x).copy() for x in m.meta], m.state.copy(), m.cov.copy(), m.time),
-            "perception": (dict(self.perception._dwell), self.perception._last_t),
         }
 
     def restore(self, state: dict) -> None:
@@ -142,7 +133,6 @@ class Assessor:
         m = self.memory
         m.ids, m.meta, m.state, m.cov, m.time = ids, [_Meta(**x) for x in meta], st, cov, t
         m.index = {e: i for i, e in enumerate(ids)}
-        self.perception._dwell, self.perception._last_t = state["perception"]
 
     def _late(self, frame: Frame) -> Assessment:
         """The solve missed its deadline: carry the previous assessment, marked stale."""

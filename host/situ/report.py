@@ -26,6 +26,12 @@ from situ import scene_view as sv
 
 KEY_EVENTS = (("tor", "TOR", "#d62728"), ("takeover", "take-over", "#ff7f0e"), ("lane_change", "lane change", "#2ca02c"))
 LEVEL_COLOURS = {"l1": "#1f77b4", "l2": "#9467bd", "l3": "#17becf"}
+_LEVEL_FALLBACK = ["#8c564b", "#e377c2", "#bcbd22", "#7f7f7f"]
+
+
+def level_colour(level: str) -> str:
+    """The colour of a score level (a level a rule of the KB adds gets one of the fallback colours)."""
+    return LEVEL_COLOURS.get(level) or _LEVEL_FALLBACK[sum(map(ord, level)) % len(_LEVEL_FALLBACK)]
 DIV_COLOURS = {
     "unperceived_vehicle": "#d62728", "forgotten_vehicle": "#e377c2", "position_error": "#ff7f0e",
     "wrong_lane": "#bcbd22", "phantom_gap": "#8c564b", "impossible_lane_change": "#7f7f7f",
@@ -141,7 +147,9 @@ def plot_levels(assessments: list[dict], rows: list[dict], title: str) -> str:
     ts = [float(a.get("t", 0.0)) for a in assessments]
     fig, (ax, axd) = plt.subplots(2, 1, figsize=(11, 4.8), sharex=True,
                                   gridspec_kw={"height_ratios": [3, 1.3], "hspace": 0.08})
-    for level, colour in LEVEL_COLOURS.items():
+    levels = sorted({level for a in assessments for level in sv.scores(a)})
+    for level in levels:
+        colour = level_colour(level)
         ys = [(a.get("awareness") or {}).get(level) for a in assessments]
         ys = [float("nan") if y is None else float(y) for y in ys]
         ax.plot(ts, ys, color=colour, lw=1.8, label=level.upper())
@@ -187,6 +195,7 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
     wpos, dpos = sv.positions(world), sv.positions(driver)
     rec = (records_by_t or {}).get(round(float(a.get("t", 0.0)), 6))
     ego = sv.ego_position(a, rec)
+    ego_id = ego.get("id") if ego else None
     status = sv.vehicle_status(a)
     target = (a.get("awareness") or {}).get("attention_target")
     kind, parts = sv.parse_element(target)
@@ -212,14 +221,14 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
         ax.add_patch(Rectangle((g["x0"], g["y"] - w * 0.35), g["x1"] - g["x0"], w * 0.7,
                                facecolor="#7fd3e8", alpha=0.25, edgecolor="none", zorder=1))
     for vid, p in wpos.items():
-        if vid == "ego" or p.get("x") is None:
+        if vid == ego_id or p.get("x") is None:
             continue
-        colour = sv.STATUS_COLOURS[status.get(vid, "missed")]
+        colour = sv.status_colour(status.get(vid))
         ax.add_patch(box(p, facecolor=colour, edgecolor="black", lw=0.6, zorder=3))
         ax.text(p["x"], p["y"] + (p.get("width") or 1.8) / 2 + 0.25, vid, fontsize=7, ha="center", va="bottom",
                 zorder=6, clip_on=True)
     for vid, p in dpos.items():
-        if vid == "ego" or p.get("x") is None:
+        if vid == ego_id or p.get("x") is None:
             continue
         ax.add_patch(box(p, facecolor="none", edgecolor="#1a1a1a", lw=1.3, ls=(0, (3, 2)), zorder=4))
         wp = wpos.get(vid)
@@ -227,7 +236,7 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
             ax.plot([wp["x"], p["x"]], [wp["y"], p["y"]], color="#1a1a1a", lw=0.8, zorder=4)
     if ego:
         ax.add_patch(box(ego, facecolor=sv.EGO_COLOUR, edgecolor="black", lw=0.8, zorder=5))
-        ax.text(ego["x"], ego["y"] - (ego.get("width") or 1.9) / 2 - 0.25, "ego", fontsize=7, ha="center",
+        ax.text(ego["x"], ego["y"] - (ego.get("width") or 1.9) / 2 - 0.25, ego_id or "ego", fontsize=7, ha="center",
                 va="top", color=sv.EGO_COLOUR, weight="bold", zorder=6, clip_on=True)
     # the attention target
     if kind == "vehicle":
@@ -259,9 +268,9 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
     def fmt(v):
         return "-" if v is None else f"{v:.2f}"
 
+    levels = "  ".join(f"{k.upper()} {fmt(v)}" for k, v in sv.scores(a).items())
     ax.set_title(f"{label}: t = {float(a.get('t', 0.0)):.2f} s (frame {a.get('frame')})   "
-                 f"L1 {fmt(aw.get('l1'))}  L2 {fmt(aw.get('l2'))}  L3 {fmt(aw.get('l3'))}   "
-                 f"attention: {target or 'none'}", loc="left")
+                 f"{levels}   attention: {target or 'none'}", loc="left")
     if not wpos and not dpos:
         ax.text(0.5, 0.5, "no positions in this assessment", transform=ax.transAxes, ha="center", va="center")
     ax.set_xlabel("x (station along the road) [m]")
@@ -270,7 +279,7 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
 def _legend_handles():
     from matplotlib.patches import Patch
 
-    return [Patch(facecolor=sv.STATUS_COLOURS[k], edgecolor="black", label=v) for k, v in sv.STATUS_LABELS.items()] + [
+    return [Patch(facecolor=sv.status_colour(k), edgecolor="black", label=v) for k, v in sv.STATUS_LABELS.items()] + [
         Patch(facecolor="none", edgecolor="#1a1a1a", ls="--", label="driver's belief"),
         Patch(facecolor=sv.EGO_COLOUR, edgecolor="black", label="ego"),
         Patch(facecolor="none", edgecolor=sv.ATTENTION_COLOUR, lw=2.5, label="attention target"),
@@ -335,11 +344,12 @@ def plot_distributions(summary) -> list[tuple[str, str]]:
 
     fig, ax = plt.subplots(figsize=(12, 3.6))
     data, labels, colours = [], [], []
-    for level in ("l1", "l2", "l3"):
+    levels = sorted(c[:-4] for c in summary.columns if c.endswith("_min") and f"{c[:-4]}_mean" in summary.columns)
+    for level in levels:
         for stat in ("min", "mean"):
             data.append(_num(ok[f"{level}_{stat}"]).tolist())
             labels.append(f"{level.upper()} {stat}")
-            colours.append(LEVEL_COLOURS[level])
+            colours.append(level_colour(level))
     if any(data):
         bp = ax.boxplot([d if d else [float("nan")] for d in data], tick_labels=labels, patch_artist=True,
                         widths=0.55)
@@ -351,7 +361,8 @@ def plot_distributions(summary) -> list[tuple[str, str]]:
     ax.set_ylim(-0.03, 1.05)
     ax.set_ylabel("score over TOR -> lane change")
     fig.tight_layout()
-    out.append(("Awareness L1-L3 between the TOR and the lane change, across drives", _png(fig)))
+    out.append((f"Awareness {', '.join(l.upper() for l in levels)} between the TOR and the lane change, "
+                "across drives", _png(fig)))
 
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 3.6), gridspec_kw={"width_ratios": [2, 1]})
     totals = Counter()
@@ -360,8 +371,7 @@ def plot_distributions(summary) -> list[tuple[str, str]]:
             totals.update(json.loads(js))
         except (TypeError, json.JSONDecodeError):
             pass
-    kinds = [k for k in _batch.DIVERGENCE_KINDS if totals.get(k)] + sorted(
-        k for k in totals if k not in _batch.DIVERGENCE_KINDS)
+    kinds = sorted(k for k in totals if totals[k])
     if kinds:
         drives_with = [int((_num(ok[f"div_{k}"]) > 0).sum()) if f"div_{k}" in ok else 0 for k in kinds]
         y = range(len(kinds))
@@ -404,7 +414,7 @@ _TABLE_COLS = [
     ("drive", "drive"), ("status", "status"), ("frames", "frames"), ("tor_t", "TOR t [s]"),
     ("takeover_time", "take-over [s]"), ("lane_change_time", "lane change [s]"),
     ("left_lane_fixation_time", "left-lane fix. [s]"), ("relevant_fixated", "relevant fixated"),
-    ("relevant_vehicles", "relevant"), ("l1_mean", "L1 mean"), ("l2_mean", "L2 mean"), ("l3_mean", "L3 mean"),
+    ("relevant_vehicles", "relevant"), ("<levels>", ""),
     ("divergences", "divergences"), ("lane_change_in_projection", "LC in proj."), ("error", "error"),
 ]
 
@@ -425,13 +435,17 @@ def _cell(v: Any) -> str:
 
 
 def _summary_table(summary) -> str:
+    levels = sorted(c[:-5] for c in summary.columns if c.endswith("_mean") and f"{c[:-5]}_min" in summary.columns)
+    cols = []
+    for c, t in _TABLE_COLS:   # every score level of the KB: a mean column each
+        cols.extend([(f"{level}_mean", f"{level.upper()} mean") for level in levels] if c == "<levels>" else [(c, t)])
     head = "".join(f'<th class="{"l" if c in ("drive", "status", "error") else ""}">{html.escape(t)}</th>'
-                   for c, t in _TABLE_COLS)
+                   for c, t in cols)
     body = []
     for _, row in summary.iterrows():
         cls = ' class="err"' if row.get("status") != "ok" else ""
         tds = "".join(f'<td class="{"l" if c in ("drive", "status", "error") else ""}">{_cell(row.get(c))}</td>'
-                      for c, _ in _TABLE_COLS)
+                      for c, _ in cols)
         body.append(f"<tr{cls}>{tds}</tr>")
     return f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
 

@@ -1,12 +1,15 @@
-"""Reading one assessment dict (CONTRACT.md, plus `positions` and `fixated`) for pictures.
+"""Reading one assessment dict (CONTRACT.md, plus `positions`, `fixated` and the KB's
+`vehicle_status`) for pictures.
 
-Shared by the HTML report and the MCAP sink, so both colour a vehicle the same way:
+Shared by the HTML report and the MCAP sink, so both colour a vehicle the same way. The status of
+each vehicle is the KB's (kb/tasks/awareness.lp, vehicle_status/3), read from the assessment:
 
-- ``known``  (green):  in the driver's picture, believed on the right lane at about the right place;
-- ``wrong``  (orange): in the driver's picture, but with a position error or on the wrong lane;
-- ``missed`` (red):    not in the driver's picture (never perceived, or forgotten) and flagged by
-  the comparison (an unperceived_vehicle or forgotten_vehicle divergence);
-- ``ignored`` (grey):  not in the driver's picture, but not task-relevant (no divergence for it).
+- ``known``  (green):  relevant, believed on the right lane at about the right place;
+- ``wrong``  (orange): relevant, believed, but with a position error or on the wrong lane;
+- ``missed`` (red):    relevant, not in the driver's picture (never perceived, or forgotten);
+- ``not_relevant`` (grey): not task-relevant.
+
+A status a rule of the KB adds gets a colour of its own from a fallback palette.
 """
 
 from __future__ import annotations
@@ -17,18 +20,37 @@ STATUS_COLOURS = {  # RGBA, 0..1
     "known": (0.20, 0.70, 0.25, 1.0),
     "wrong": (1.00, 0.55, 0.00, 1.0),
     "missed": (0.85, 0.10, 0.10, 1.0),
-    "ignored": (0.62, 0.62, 0.62, 1.0),
+    "not_relevant": (0.62, 0.62, 0.62, 1.0),
 }
 STATUS_LABELS = {
     "known": "known & correct",
     "wrong": "wrong position / lane",
     "missed": "unperceived / forgotten",
-    "ignored": "not known, not task-relevant",
+    "not_relevant": "not task-relevant",
 }
+_FALLBACK = [(0.55, 0.35, 0.75, 1.0), (0.10, 0.60, 0.70, 1.0), (0.75, 0.60, 0.10, 1.0), (0.50, 0.30, 0.20, 1.0)]
+UNKNOWN_COLOUR = (1.0, 1.0, 1.0, 1.0)   # no status in the assessment
 EGO_COLOUR = (0.15, 0.35, 0.90, 1.0)
 ATTENTION_COLOUR = (1.00, 0.85, 0.00, 1.0)
 LANE_WIDTH = 3.5
 DEFAULT_EGO_SIZE = (4.8, 1.9)
+
+
+def status_colour(status: str | None) -> tuple:
+    """The colour of a vehicle status (the KB's vocabulary is open: unknown ones get a stable colour)."""
+    if status is None:
+        return UNKNOWN_COLOUR
+    colour = STATUS_COLOURS.get(status)
+    if colour is None:
+        colour = _FALLBACK[sum(map(ord, status)) % len(_FALLBACK)]
+    return colour
+
+
+def scores(assessment: dict) -> dict[str, float]:
+    """The score levels of an assessment (every number in its awareness: l1, l2, l3, and any level a
+    rule of the KB adds), sorted by name."""
+    aw = assessment.get("awareness") or {}
+    return {k: aw[k] for k in sorted(aw) if isinstance(aw[k], (int, float)) and not isinstance(aw[k], bool)}
 
 
 def positions(view: dict | None) -> dict[str, dict]:
@@ -36,46 +58,34 @@ def positions(view: dict | None) -> dict[str, dict]:
     return {p["id"]: p for p in (view or {}).get("positions") or [] if p.get("id") is not None}
 
 
-def divergence_kinds_by_element(assessment: dict) -> dict[str, set[str]]:
-    out: dict[str, set[str]] = {}
-    for d in (assessment.get("awareness") or {}).get("divergences") or []:
-        out.setdefault(str(d.get("element")), set()).add(d.get("kind"))
-    return out
-
-
 def vehicle_status(assessment: dict) -> dict[str, str]:
-    """id -> known / wrong / missed / ignored for every vehicle of the world view."""
+    """id -> the KB's status (known / wrong / missed / not_relevant, or what a rule adds) of every
+    sensed vehicle."""
+    return dict((assessment.get("awareness") or {}).get("vehicle_status") or {})
+
+
+def ego_id(assessment: dict, record: dict | None = None) -> str | None:
+    """The ego car's id: the world position that is no entity (entities are the other vehicles),
+    else the input record's."""
     world = assessment.get("world") or {}
-    driver = assessment.get("driver") or {}
-    believed = set(driver.get("entities") or []) | set(positions(driver))
-    kinds = divergence_kinds_by_element(assessment)
-    ids = set(world.get("entities") or []) | set(positions(world))
-    ids.discard("ego")
-    status = {}
-    for vid in sorted(ids):
-        k = kinds.get(vid, set())
-        if k & {"unperceived_vehicle", "forgotten_vehicle"}:
-            status[vid] = "missed"
-        elif vid not in believed:
-            status[vid] = "ignored"
-        elif k & {"position_error", "wrong_lane"}:
-            status[vid] = "wrong"
-        else:
-            status[vid] = "known"
-    return status
+    others = set(world.get("entities") or [])
+    for p in world.get("positions") or []:
+        if p.get("id") is not None and p["id"] not in others:
+            return p["id"]
+    ego = (record or {}).get("ego") or {}
+    return ego.get("ID")
 
 
 def ego_position(assessment: dict, record: dict | None = None) -> dict | None:
-    """The ego car as a positions entry: from the world view (id "ego") or the input record."""
-    world = assessment.get("world") or {}
-    for key in ("ego",):
-        p = positions(world).get(key)
-        if p:
-            return p
+    """The ego car as a positions entry: from the world view or the input record."""
+    eid = ego_id(assessment, record)
+    p = positions(assessment.get("world")).get(eid) if eid is not None else None
+    if p:
+        return p
     ego = (record or {}).get("ego") if record else None
     if ego and ego.get("position"):
         dim = ego.get("dimension") or DEFAULT_EGO_SIZE
-        return {"id": "ego", "lane": ego.get("current_lane"), "x": ego["position"][0],
+        return {"id": ego.get("ID"), "lane": ego.get("current_lane"), "x": ego["position"][0],
                 "y": ego["position"][1], "length": dim[0], "width": dim[1]}
     return None
 

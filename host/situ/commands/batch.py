@@ -32,28 +32,33 @@ def register(subparsers) -> None:
                    help="worker counts for --bench (default: 1,2)")
     p.add_argument("--bench-repeat", type=int, default=1, metavar="K",
                    help="for --bench: alternate the worker counts K times and keep the best time of each")
-    p.add_argument("--relevant-range", type=float, default=None, metavar="M",
-                   help="distance in metres within which a vehicle is task-relevant at the TOR (default: 100)")
+    p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
+                   help="override a KB #const for every drive, e.g. -c retention_ms=4000 (repeatable); "
+                        "task relevance is the KB's: -c relevance_ahead_cm=... -c relevance_behind_cm=...")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from situ import batch
+    from situ.commands.run import parse_consts
+    from situ.config import Config
 
+    try:
+        config = Config(consts=parse_consts(args.const))
+    except ValueError as err:
+        print(f"situ batch: {err}", file=sys.stderr)
+        return 2
     if args.bench:
         counts = tuple(int(x) for x in args.bench_workers.split(",") if x.strip())
-        result = batch.bench_scaling(args.inputs, workers=counts, repeat=args.bench_repeat)
+        result = batch.bench_scaling(args.inputs, workers=counts, repeat=args.bench_repeat, config=config)
         return 0 if all(r["failed"] == 0 for r in result["runs"]) else 1
     if not args.out:
         print("situ batch: --out DIR is required", file=sys.stderr)
         return 2
-    kwargs = {}
-    if args.relevant_range is not None:
-        kwargs["relevant_range"] = args.relevant_range
     try:
         df = batch.run_batch(
             args.inputs, args.out, workers=args.workers, scheduler=args.scheduler,
-            progress=not args.no_progress, **kwargs,
+            progress=not args.no_progress, config=config,
         )
     except ValueError as err:
         print(f"situ batch: {err}", file=sys.stderr)

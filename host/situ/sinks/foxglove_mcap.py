@@ -50,7 +50,8 @@ ASSESSMENT_SCHEMA = {
             "properties": {
                 "l1": {"type": "number"}, "l2": {"type": "number"}, "l3": {"type": "number"},
                 "divergences": {"type": "array"}, "attention_target": {"type": ["string", "null"]},
-                "fixated": {"type": "array"},
+                "fixated": {"type": "array"}, "relevant": {"type": "array"},
+                "vehicle_status": {"type": "object"},
             },
         },
     },
@@ -227,27 +228,29 @@ class FoxgloveMcapSink:
         if ego:
             e_rec = record.get("ego") or {}
             h = float((e_rec.get("dimension") or [0, 0, 1.5])[2])
-            lv = " ".join(f"{k.upper()} {aw[k]:.2f}" for k in ("l1", "l2", "l3") if aw.get(k) is not None)
+            levels = sv.scores(a)
+            lv = " ".join(f"{k.upper()} {v:.2f}" for k, v in levels.items())
             entities.append(self._entity(
                 stamp, "ego",
                 cubes=[self._cube(ego["x"], ego["y"], h / 2, ego["length"], ego["width"], h,
                                   self._colour(sv.EGO_COLOUR),
                                   float((e_rec.get("orientation") or [0, 0, 0])[2]))],
                 texts=[self._text(ego["x"], ego["y"], h + 2.0, f"ego  {lv}".strip())],
-                metadata=[m.KeyValuePair(key=k, value=str(aw.get(k))) for k in ("l1", "l2", "l3")]))
+                metadata=[m.KeyValuePair(key=k, value=str(v)) for k, v in levels.items()]))
+        ego_id = ego.get("id") if ego else None
         for vid, p in sorted(wpos.items()):
-            if vid == "ego":
+            if vid == ego_id:
                 continue
-            st = status.get(vid, "missed")
+            st = status.get(vid, "unknown")
             h = height(vid)
             entities.append(self._entity(
                 stamp, f"vehicle/{vid}",
                 cubes=[self._cube(p["x"], p["y"], h / 2, p.get("length") or 4.6, p.get("width") or 1.8, h,
-                                  self._colour(sv.STATUS_COLOURS[st]), yaw(vid))],
+                                  self._colour(sv.status_colour(status.get(vid))), yaw(vid))],
                 texts=[self._text(p["x"], p["y"], h + 1.0, f"{vid} ({st})", size=11.0)],
                 metadata=[m.KeyValuePair(key="awareness", value=st), m.KeyValuePair(key="id", value=vid)]))
         for vid, p in sorted(dpos.items()):
-            if vid == "ego":
+            if vid == ego_id:
                 continue
             wp = wpos.get(vid)
             if wp and abs(wp["x"] - p["x"]) <= 0.5 and abs(wp["y"] - p["y"]) <= 0.3:
