@@ -26,8 +26,8 @@ EXPERT_RULES = """
 divergence(fast_approach, E, prio_fast_approach, T) :-
     relevant(E, T), rel_long(world, E, behind, T), at(world, E, _, _, _, V, T),
     ego(Ego), at(world, Ego, _, _, _, VE, T), V > VE.
-% One number for the three levels.
-score(overall, (A + B + C) / 3, T) :- score(l1, A, T), score(l2, B, T), score(l3, C, T).
+% One number for perception and interpretation.
+score(overall, (A + B) / 2, T) :- score(l1, A, T), score(l2, B, T).
 """
 
 
@@ -61,7 +61,8 @@ def test_a_new_divergence_kind_and_score_level_reach_run_batch_and_report(expert
     lines = [json.loads(x) for x in run.stdout.splitlines()]
     assert all("overall" in a["awareness"] for a in lines)
     a = lines[-1]["awareness"]
-    assert a["overall"] == pytest.approx(int((a["l1"] * 1000 + a["l2"] * 1000 + a["l3"] * 1000) / 3) / 1000)
+    assert a["overall"] == pytest.approx(int((a["l1"] * 1000 + a["l2"] * 1000) / 2) / 1000)
+    assert "overall" in a["levels"]
     kinds = {d["kind"] for a in lines for d in a["awareness"]["divergences"]}
     assert "fast_approach" in kinds
     first = next(a for a in lines if any(d["kind"] == "fast_approach" for d in a["awareness"]["divergences"]))

@@ -130,8 +130,10 @@ class Divergence:
 
 @dataclass
 class Awareness:
-    """The comparison: the scores of every level the KB defines (score/3: l1, l2, l3, ...), the
-    divergences, the attention target, and per vehicle what the driver makes of it."""
+    """The comparison: the scores of every level the KB defines (score/3: l1, l2, l3, ...; None
+    where a level does not apply, e.g. l3 without a lane-change task), the divergences, the
+    attention target, and per vehicle what the driver makes of it. In the JSON each level is a
+    key of `awareness` and `levels` names them."""
     scores: dict[str, float] = field(default_factory=dict)
     divergences: list[Divergence] = field(default_factory=list)
     attention_target: str | None = None
@@ -153,7 +155,7 @@ class Awareness:
         return self.scores.get("l3")
 
     def to_dict(self) -> dict:
-        return {**self.scores,
+        return {**self.scores, "levels": list(self.scores),
                 "divergences": [asdict(d) for d in self.divergences],
                 "attention_target": self.attention_target, "fixated": self.fixated,
                 "relevant": self.relevant, "vehicle_status": self.vehicle_status}
@@ -261,7 +263,9 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
     found = sorted(model.get("divergence"), key=lambda d: (-d[2].number, d[0], d[1]))
     divergences = [Divergence(text(kind), element_text(element), priority.number)
                    for kind, element, priority in found]
-    scores = dict(sorted((text(level), score(permille.number)) for level, permille in model.get("score")))
+    # A score that is no number (the KB's `none`) does not apply in this frame: null.
+    scores = dict(sorted((text(level), score(p.number if p.type == SymbolType.Number else None))
+                         for level, p in model.get("score")))
     targets = [element_text(x) for (x,) in model.get("attention_target")]
     relevant = sorted(e.string for (e,) in model.get("relevant"))
     status = dict(sorted((e.string, text(s)) for e, s in model.get("vehicle_status")))

@@ -134,11 +134,14 @@ def _location_str(loc: Any, to: Any = None) -> str | None:
     return str(kind)
 
 
-def scores(awareness: dict) -> dict[str, float]:
-    """The score levels of an assessment's awareness: its numeric entries (l1, l2, l3, and any
-    level a rule of the KB adds; booleans are not scores)."""
-    return {k: v for k, v in awareness.items()
-            if isinstance(v, (int, float)) and not isinstance(v, bool)}
+def scores(awareness: dict) -> dict[str, float | None]:
+    """The score levels of an assessment's awareness (`levels` names them: l1, l2, l3, and any
+    level a rule of the KB adds; a level is None where it does not apply). Files without
+    `levels`: the numeric entries."""
+    levels = awareness.get("levels")
+    if levels is None:
+        levels = [k for k, v in awareness.items() if isinstance(v, (int, float)) and not isinstance(v, bool)]
+    return {k: awareness.get(k) for k in levels}
 
 
 def digest(record: dict, assessment: dict) -> dict:

@@ -151,8 +151,9 @@ def plot_levels(assessments: list[dict], rows: list[dict], title: str) -> str:
     for level in levels:
         colour = level_colour(level)
         ys = [(a.get("awareness") or {}).get(level) for a in assessments]
+        gaps = any(y is None for y in ys)
         ys = [float("nan") if y is None else float(y) for y in ys]
-        ax.plot(ts, ys, color=colour, lw=1.8, label=level.upper())
+        ax.plot(ts, ys, color=colour, lw=1.8, label=level.upper() + (" (gaps: no task)" if gaps else ""))
     ax.set_ylim(-0.03, 1.05)
     ax.set_ylabel("awareness score")
     ax.set_title(title)
@@ -266,7 +267,7 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
     aw = a.get("awareness") or {}
 
     def fmt(v):
-        return "-" if v is None else f"{v:.2f}"
+        return "no task" if v is None else f"{v:.2f}"
 
     levels = "  ".join(f"{k.upper()} {fmt(v)}" for k, v in sv.scores(a).items())
     ax.set_title(f"{label}: t = {float(a.get('t', 0.0)):.2f} s (frame {a.get('frame')})   "

@@ -46,11 +46,14 @@ def status_colour(status: str | None) -> tuple:
     return colour
 
 
-def scores(assessment: dict) -> dict[str, float]:
-    """The score levels of an assessment (every number in its awareness: l1, l2, l3, and any level a
-    rule of the KB adds), sorted by name."""
+def scores(assessment: dict) -> dict[str, float | None]:
+    """The score levels of an assessment (`awareness.levels`: l1, l2, l3, and any level a rule of
+    the KB adds; None where a level does not apply), sorted by name."""
     aw = assessment.get("awareness") or {}
-    return {k: aw[k] for k in sorted(aw) if isinstance(aw[k], (int, float)) and not isinstance(aw[k], bool)}
+    levels = aw.get("levels")
+    if levels is None:   # files written before `levels`: the numeric entries
+        levels = [k for k, v in aw.items() if isinstance(v, (int, float)) and not isinstance(v, bool)]
+    return {k: aw.get(k) for k in sorted(levels)}
 
 
 def positions(view: dict | None) -> dict[str, dict]:

@@ -42,6 +42,6 @@ def metres(centimetres: int) -> float:
     return centimetres / CM_PER_M
 
 
-def score(permille: int) -> float:
-    """A KB score in permille to 0..1."""
-    return permille / 1000
+def score(permille: int | None) -> float | None:
+    """A KB score in permille to 0..1 (None: the level does not apply in this frame)."""
+    return None if permille is None else permille / 1000

@@ -140,9 +140,11 @@ ratio_needed(C + S, N + G + P) :- n_correct(C, T), n_seen_gaps(S, T), n_relevant
 ratio_needed(B, U) :- n_proj_both(B, T), n_proj_union(U, T).
 
 %*! score(Level,Permille,T)
-Awareness scores: l1 perception (the relevant vehicles the driver has in mind), l2 interpretation (the relevant vehicles believed on the right lane at about the right place, and the gaps on the relevant lanes, against phantom gaps), l3 projection (agreement of the possible lane changes, Jaccard index). 1000 = fully aware; a level with nothing to know is 1000.
+Awareness scores: l1 perception (the relevant vehicles the driver has in mind), l2 interpretation (the relevant vehicles believed on the right lane at about the right place, and the gaps on the relevant lanes, against phantom gaps), l3 projection (agreement of the possible lane changes, Jaccard index). 1000 = fully aware; a level with nothing to know is 1000. l3 is `none` (null in the output: "no task") while neither view has a lane-change task: there is nothing to project, which is not perfect projection.
 *%
 score(l1, R, T) :- n_known(K, T), n_relevant(N, T), ratio(K, N, R).
 score(l2, R, T) :- n_correct(C, T), n_seen_gaps(S, T), n_relevant(N, T), n_world_gaps(G, T), n_phantom(P, T),
                    ratio(C + S, N + G + P, R).
-score(l3, R, T) :- n_proj_both(B, T), n_proj_union(U, T), ratio(B, U, R).
+projection_task(T) :- lane_change_task(_, T).
+score(l3, R, T) :- projection_task(T), n_proj_both(B, T), n_proj_union(U, T), ratio(B, U, R).
+score(l3, none, T) :- now(T), not projection_task(T).

@@ -229,7 +229,7 @@ class FoxgloveMcapSink:
             e_rec = record.get("ego") or {}
             h = float((e_rec.get("dimension") or [0, 0, 1.5])[2])
             levels = sv.scores(a)
-            lv = " ".join(f"{k.upper()} {v:.2f}" for k, v in levels.items())
+            lv = " ".join(f"{k.upper()} {'no task' if v is None else format(v, '.2f')}" for k, v in levels.items())
             entities.append(self._entity(
                 stamp, "ego",
                 cubes=[self._cube(ego["x"], ego["y"], h / 2, ego["length"], ego["width"], h,
