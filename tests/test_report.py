@@ -78,3 +78,86 @@ def test_batch_report(tmp_path):
         _check_png(png)
     assert "broken" in html and "not valid JSON" in html
     assert html.count('<h3 id="drive-') == 2
+
+
+# --------------------------------------------------------------------------- what the pictures show
+
+
+def _close_frames(t_tor=1.0, t_take=3.0, t_lc=3.4):
+    """Three key events, the take-over and the lane change 0.4 s apart (their labels would collide)."""
+    frames = []
+    for k in range(60):
+        t = k * 0.1
+        frames.append({"frame": k, "t": t, "world": {"entities": [], "positions": []}, "driver": {},
+                       "awareness": {"l1": 1.0, "l2": 1.0, "l3": None, "levels": ["l1", "l2", "l3"],
+                                     "divergences": []}})
+    row = {"tor_t": t_tor, "takeover_t": t_take, "lane_change_t": t_lc}
+    return frames, row
+
+
+def test_event_labels_never_overlap():
+    frames, row = _close_frames()
+    fig = report.levels_figure(frames, [row], "close events")
+    ax = fig.axes[0]
+    renderer = fig.canvas.get_renderer()
+    labels = [t for t in ax.texts if t.get_text().strip() in ("TOR", "take-over", "lane change")]
+    assert sorted(t.get_text().strip() for t in labels) == ["TOR", "lane change", "take-over"]
+    boxes = [t.get_window_extent(renderer) for t in labels]
+    for i, a in enumerate(boxes):
+        for b in boxes[i + 1:]:
+            assert not a.overlaps(b), "two event labels overlap"
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "L3 (gaps: no task)" in legend   # L3 without a task is shown as such, not as 1.0
+
+
+def _birdseye_assessment():
+    def pos(i, lane, x, y):
+        return {"id": i, "lane": lane, "x": x, "y": y, "speed": 25.0, "length": 4.6, "width": 1.8}
+
+    world = {"entities": ["a", "b"], "positions": [pos("car0", -3, 100.0, -8.75), pos("a", -2, 120.0, -5.25),
+                                                    pos("b", -2, 150.0, -5.25)],
+             "gaps": [{"lane": -2, "rear": "a", "front": "b", "size": 25.4}]}
+    return {"frame": 3, "t": 0.3, "world": world, "driver": {"entities": [], "positions": []},
+            "awareness": {"l1": 0.0, "l2": 0.5, "l3": 1.0, "levels": ["l1", "l2", "l3"],
+                          "attention_target": "gap(a,b)", "vehicle_status": {"a": "missed", "b": "known"},
+                          "divergences": [{"kind": "phantom_gap", "element": "gap(a,b)", "priority": 80}]}}
+
+
+def test_birdseye_lane_end_labels_above_the_ring_and_the_legend():
+    a = _birdseye_assessment()
+    records = [{"road": {"lanes": [-1, -2, -3], "lane_ends": [{"lane": -3, "x": 180.0}]}}]
+    fig = report.birdseye_figure([a], {"tor_t": 0.3}, "test", records)
+    ax = fig.axes[0]
+    ends = [p for p in ax.patches if p.get_label() == "lane end"]
+    assert len(ends) == 1 and ends[0].get_x() == pytest.approx(180.0)     # drawn where lane -3 ends
+    ring = max(p.get_zorder() for p in ax.patches if p.get_edgecolor()[:3] == pytest.approx((1.0, 0.85, 0.0)))
+    names = [t for t in ax.texts if t.get_text() in ("a", "b")]
+    assert len(names) == 2 and all(t.get_zorder() > ring for t in names)  # the ring never hides a name
+    assert any(t.get_text() == "car0" for t in ax.texts)                   # the ego's own id, not "ego"
+    legend = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert "attention target: a lane change" in legend and "lane end" in legend
+    # without a road line nothing is hatched
+    fig = report.birdseye_figure([a], {"tor_t": 0.3}, "test", None)
+    assert not [p for p in fig.axes[0].patches if p.get_label() == "lane end"]
+
+
+def test_report_renders_in_headless_chromium(one_drive, tmp_path):
+    """The page as a browser shows it: every plot decodes and has its size."""
+    import shutil
+    import subprocess
+
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium is None:
+        pytest.skip("no chromium (CI installs it: .ci/run)")
+    out = tmp_path / "report.html"
+    assert main(["report", str(one_drive), "--out", str(out)]) == 0
+    probe = tmp_path / "probe.html"
+    probe.write_text(out.read_text(encoding="utf-8").replace(
+        "</body>", "<script>window.onload=()=>{document.title=[...document.images]"
+                   ".map(i=>i.complete&&i.naturalWidth>600?'ok':'bad').join(',')}</script></body>"), encoding="utf-8")
+    done = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                           "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                           f"--user-data-dir={tmp_path / 'chromium'}", "--dump-dom", probe.as_uri()],
+                          capture_output=True, text=True, timeout=120)
+    title = re.search(r"<title>(.*?)</title>", done.stdout, re.S)
+    assert title and title.group(1).split(",") == ["ok", "ok"], done.stdout[:300]

@@ -142,7 +142,12 @@ def _key_times(row: dict) -> dict[str, float | None]:
 
 
 def plot_levels(assessments: list[dict], rows: list[dict], title: str) -> str:
-    """L1/L2/L3 over time with the key events, and the divergences per frame by kind."""
+    """L1/L2/L3 over time with the key events, and the divergences per frame by kind (a PNG)."""
+    return _png(levels_figure(assessments, rows, title))
+
+
+def levels_figure(assessments: list[dict], rows: list[dict], title: str):
+    """The figure of plot_levels."""
     plt = _plt()
     ts = [float(a.get("t", 0.0)) for a in assessments]
     fig, (ax, axd) = plt.subplots(2, 1, figsize=(11, 4.8), sharex=True,
@@ -156,7 +161,7 @@ def plot_levels(assessments: list[dict], rows: list[dict], title: str) -> str:
         ax.plot(ts, ys, color=colour, lw=1.8, label=level.upper() + (" (gaps: no task)" if gaps else ""))
     ax.set_ylim(-0.03, 1.05)
     ax.set_ylabel("awareness score")
-    ax.set_title(title)
+    ax.set_title(title, pad=30)   # room for two rows of event labels
     kinds = sorted({d.get("kind") for a in assessments for d in (a.get("awareness") or {}).get("divergences") or []},
                    key=str)
     if kinds:
@@ -169,27 +174,49 @@ def plot_levels(assessments: list[dict], rows: list[dict], title: str) -> str:
         axd.text(0.5, 0.5, "no divergences", transform=axd.transAxes, ha="center", va="center", color="#777")
     axd.set_ylabel("divergences")
     axd.set_xlabel("t [s]")
+    marks = []
     for row in rows:
         kt = _key_times(row)
         for key, label, colour in KEY_EVENTS:
             if kt[key] is not None:
                 for a_ in (ax, axd):
                     a_.axvline(kt[key], color=colour, ls="--", lw=1.2)
-                ax.text(kt[key], 1.045, f" {label}", color=colour, fontsize=8, va="top", rotation=0)
+                marks.append((kt[key], label, colour))
         if kt["tor"] is not None:
             end = kt["lane_change"] if kt["lane_change"] is not None else (ts[-1] if ts else kt["tor"])
             ax.axvspan(kt["tor"], end, color="#f2f2f2", zorder=0)
     ax.legend(loc="lower right", ncol=3, frameon=False)
     if ts:
         ax.set_xlim(ts[0], ts[-1] if ts[-1] > ts[0] else ts[0] + 1)
-    return _png(fig)
+    _event_labels(fig, ax, marks)
+    return fig
+
+
+def _event_labels(fig, ax, marks: list[tuple[float, str, str]]) -> None:
+    """The key events' labels above the plot, each on the first row where it overlaps no label
+    already placed (a take-over and a lane change a second apart would write over each other)."""
+    renderer = fig.canvas.get_renderer()
+    placed: list[list] = []   # per row: the display extents (x0, x1) taken
+    for t, label, colour in sorted(marks):
+        for row in range(len(placed) + 1):
+            text = ax.text(t, 1.0, f" {label}", color=colour, fontsize=8, va="bottom", clip_on=False,
+                           transform=ax.get_xaxis_transform())
+            text.set_y(1.0 + 0.075 * row)
+            box = text.get_window_extent(renderer)
+            if row == len(placed):
+                placed.append([])
+            if all(box.x1 < x0 - 2 or box.x0 > x1 + 2 for x0, x1 in placed[row]):
+                placed[row].append((box.x0, box.x1))
+                break
+            text.remove()
 
 
 def _frame_at(assessments: list[dict], t: float) -> dict:
     return min(assessments, key=lambda a: abs(float(a.get("t", 0.0)) - t))
 
 
-def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_by_t: dict | None = None) -> None:
+def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_by_t: dict | None = None,
+                   lane_ends: dict[int, float] | None = None) -> None:
     from matplotlib.patches import Rectangle
 
     world, driver = a.get("world") or {}, a.get("driver") or {}
@@ -208,6 +235,17 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
     for lane, y in centres.items():
         ax.add_patch(Rectangle((x0, y - w / 2), x1 - x0, w, facecolor="#e6e6e6", edgecolor="none", zorder=0))
         ax.text(x0 + 1, y, f"lane {lane}", fontsize=7, color="#666", va="center", zorder=1, clip_on=True)
+    # where a lane ends (from the recording's road line): hatched from its end on
+    for lane, end in (lane_ends or {}).items():
+        if lane in centres and end < x1:
+            start = max(end, x0)
+            y = centres[lane]
+            ax.add_patch(Rectangle((start, y - w / 2), x1 - start, w, facecolor="#ffffff", edgecolor="#c0392b",
+                                   hatch="///", lw=0, zorder=1, label="lane end"))
+            if end >= x0:
+                ax.axvline(end, ymin=0, ymax=1, color="#c0392b", lw=1.5, zorder=2)
+                ax.text(end, y, " lane ends", fontsize=7, color="#c0392b", va="center", ha="left", zorder=8,
+                        clip_on=True)
     ys_edges = sorted({round(y + s * w / 2, 3) for y in centres.values() for s in (-1, 1)})
     for i, y in enumerate(ys_edges):
         ax.axhline(y, color="white" if 0 < i < len(ys_edges) - 1 else "#888", lw=1.2,
@@ -226,8 +264,9 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
             continue
         colour = sv.status_colour(status.get(vid))
         ax.add_patch(box(p, facecolor=colour, edgecolor="black", lw=0.6, zorder=3))
+        # above the attention ring (zorder 7), on a white ground, so the ring never hides the name
         ax.text(p["x"], p["y"] + (p.get("width") or 1.8) / 2 + 0.25, vid, fontsize=7, ha="center", va="bottom",
-                zorder=6, clip_on=True)
+                zorder=9, clip_on=True, bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.8, "pad": 0.6})
     for vid, p in dpos.items():
         if vid == ego_id or p.get("x") is None:
             continue
@@ -278,18 +317,39 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
 
 
 def _legend_handles():
+    from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
     return [Patch(facecolor=sv.status_colour(k), edgecolor="black", label=v) for k, v in sv.STATUS_LABELS.items()] + [
         Patch(facecolor="none", edgecolor="#1a1a1a", ls="--", label="driver's belief"),
         Patch(facecolor=sv.EGO_COLOUR, edgecolor="black", label="ego"),
         Patch(facecolor="none", edgecolor=sv.ATTENTION_COLOUR, lw=2.5, label="attention target"),
+        Line2D([], [], color=sv.ATTENTION_COLOUR, lw=3.0, marker=">", markersize=8,
+               label="attention target: a lane change"),
         Patch(facecolor="#7fd3e8", alpha=0.4, label="gap (world)"),
+        Patch(facecolor="white", edgecolor="#c0392b", hatch="///", label="lane end"),
     ]
 
 
 def plot_birdseye(assessments: list[dict], row: dict, title: str, records: list[dict] | None = None) -> str | None:
-    """The road from above at the TOR, the take-over and the lane change."""
+    """The road from above at the TOR, the take-over and the lane change (a PNG)."""
+    fig = birdseye_figure(assessments, row, title, records)
+    return None if fig is None else _png(fig)
+
+
+def lane_ends_of(records: list[dict] | None) -> dict[int, float]:
+    """lane -> the nearest station where it ends, from a recording's road line (CONTRACT.md)."""
+    ends: dict[int, float] = {}
+    for r in records or []:
+        for e in ((r.get("road") or {}).get("lane_ends") or []) if isinstance(r, dict) else []:
+            lane, x = e.get("lane"), e.get("x")
+            if isinstance(lane, int) and isinstance(x, (int, float)):
+                ends[lane] = min(ends.get(lane, float(x)), float(x))
+    return ends
+
+
+def birdseye_figure(assessments: list[dict], row: dict, title: str, records: list[dict] | None = None):
+    """The figure of plot_birdseye (None when there is nothing to draw)."""
     kt = _key_times(row)
     frames = [(label, _frame_at(assessments, kt[key])) for key, label, _ in KEY_EVENTS if kt[key] is not None]
     if not frames and assessments:
@@ -301,12 +361,12 @@ def plot_birdseye(assessments: list[dict], row: dict, title: str, records: list[
     records_by_t = {round(float(r["t"]), 6): r for r in records or [] if "t" in r}
     fig, axes = plt.subplots(len(frames), 1, figsize=(11, 2.3 * len(frames) + 0.6), squeeze=False)
     for ax, (label, a) in zip(axes[:, 0], frames):
-        _draw_birdseye(ax, a, centres, label, records_by_t)
-    fig.legend(handles=_legend_handles(), loc="lower center", ncol=4, fontsize=8,
+        _draw_birdseye(ax, a, centres, label, records_by_t, lane_ends_of(records))
+    fig.legend(handles=_legend_handles(), loc="lower center", ncol=5, fontsize=8,
                frameon=False, bbox_to_anchor=(0.5, -0.02))
     fig.suptitle(title, x=0.01, ha="left", fontsize=10)
     fig.tight_layout(rect=(0, 0.07, 1, 0.97))
-    return _png(fig)
+    return fig
 
 
 def _num(series):
