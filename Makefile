@@ -5,16 +5,19 @@ BIN := $(VENV)/bin
 SCENARIO ?= fixtures/default.jsonl
 EXTRAS ?= test,ros,sim,studies
 
-.PHONY: run test bench fixtures venv clean
+.PHONY: run test bench fixtures venv clean mutation
 
 # The venv sees Debian's site-packages, so ROS 1 from Debian (rospy, rosbag) is importable.
+# Silent, and everything it prints goes to standard error: `make run > out.jsonl` is JSON lines only.
 $(BIN)/situ: pyproject.toml
-	test -x $(BIN)/python || $(PYTHON_FOR_VENV) -m venv --system-site-packages $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[$(EXTRAS)]'
-	touch $@
+	@echo "make: building $(VENV) (pip install -e '.[$(EXTRAS)]'; the first time takes a few minutes)" >&2
+	@test -x $(BIN)/python || $(PYTHON_FOR_VENV) -m venv --system-site-packages $(VENV) >&2
+	@$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[$(EXTRAS)]' >&2
+	@touch $@
 
 venv: $(BIN)/situ
 
+# Standard output carries only the assessments (one JSON object per frame); the rest goes to stderr.
 run: $(BIN)/situ
 	@$(BIN)/situ run $(SCENARIO)
 
@@ -23,6 +26,11 @@ test: $(BIN)/situ
 
 bench: $(BIN)/situ
 	$(BIN)/situ bench
+
+# Mutation testing of the KB: the share of one-rule mutants of kb/ that the fixtures of kb/tests
+# kill (tools/kb_mutation.py; fails below --goal 0.95). E.g. MUTATION_ARGS="--file kb/domain/gaps.lp".
+mutation: $(BIN)/situ
+	$(BIN)/python tools/kb_mutation.py $(MUTATION_ARGS)
 
 # Regenerate the bundled scenarios (the tests check they are up to date).
 fixtures: $(BIN)/situ

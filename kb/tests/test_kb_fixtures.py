@@ -5,70 +5,33 @@ kb/domain/gaps.lp) holds fixture facts and, in comments, what must and must not
 be derived:
 
     % must: gap(world,gap("a","b"),1)
-    % must_not: gap(world,gap("a","c"),1)
+    % must: gap(world,gap("a",_),1)          (`_`: some derived atom matches)
+    % must_not: gap(world,gap("a","c"),1)    (`_` allowed: no derived atom matches)
+    % exact: gap/3                           (the gap/3 atoms are exactly the `must` ones)
     % dl: target(world,change_lane("ego",-3,-2,empty(-2)),1) = 60000
     % const: fixation_threshold=70
 
 The fixture is solved with kb/main.lp as the host solves (clingo-dl, domain
 heuristic, first model) and checked against every atom of the model (not only
-the shown ones).
+the shown ones). The harness is situ.kbtest (tools/kb_mutation.py runs the same
+fixtures against mutants of the KB); the tests at the end check the harness itself
+on small KBs and fixtures of their own.
 """
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import clingo
 import pytest
 from clingodl import ClingoDLTheory
 
+from situ import kbtest
 from situ.kb import kb_dir, rewritten_program
-from situ.reasoner import BASE_ARGS
 
 HERE = Path(__file__).parent
-FIXTURES = sorted(p for p in HERE.rglob("*.lp"))
-LINE = re.compile(r"^%\s*(must|must_not|dl|const):\s*(.+?)\s*$")
-
-
-def expectations(path: Path):
-    must, must_not, dl, consts = [], [], [], []
-    for line in path.read_text(encoding="utf-8").splitlines():
-        m = LINE.match(line.strip())
-        if not m:
-            continue
-        kind, body = m.groups()
-        if kind == "must":
-            must.append(clingo.parse_term(body))
-        elif kind == "must_not":
-            must_not.append(clingo.parse_term(body))
-        elif kind == "dl":
-            term, value = body.rsplit("=", 1)
-            dl.append((clingo.parse_term(term.strip()), int(value)))
-        else:
-            consts.append(body)
-    return must, must_not, dl, consts
-
-
-def solve(path: Path, consts: list[str], name_anonymous: bool = True):
-    theory = ClingoDLTheory()
-    args = BASE_ARGS + [a for c in consts for a in ("-c", c)]
-    ctl = clingo.Control(args)
-    theory.register(ctl)
-    ctl.add("base", [], rewritten_program(name_anonymous=name_anonymous))
-    ctl.load(str(path))
-    ctl.ground([("base", [])])
-    theory.prepare(ctl)
-    result = {}
-
-    def on_model(m):
-        theory.on_model(m)
-        result["atoms"] = set(m.symbols(atoms=True))
-        result["dl"] = dict(theory.assignment(m.thread_id))
-
-    answer = ctl.solve(on_model=on_model)
-    assert answer.satisfiable, f"{path.name}: no answer set"
-    return result["atoms"], result["dl"]
+FIXTURES = kbtest.fixture_files(HERE)
+IDS = [str(p.relative_to(HERE)) for p in FIXTURES]
 
 
 def test_every_rule_file_has_fixtures():
@@ -91,23 +54,179 @@ def test_every_input_predicate_is_declared():
     assert messages == []
 
 
-@pytest.mark.parametrize("path", FIXTURES, ids=[str(p.relative_to(HERE)) for p in FIXTURES])
+@pytest.mark.parametrize("path", FIXTURES, ids=IDS)
 def test_fixture(path: Path):
-    must, must_not, dl, consts = expectations(path)
-    assert must or dl, f"{path.name}: a fixture must state at least one atom or value that must be derived"
-    atoms, assignment = solve(path, consts)
-    missing = [str(a) for a in must if a not in atoms]
-    unwanted = [str(a) for a in must_not if a in atoms]
-    assert not missing, f"not derived: {missing}"
-    assert not unwanted, f"derived but must not be: {unwanted}"
-    for term, value in dl:
-        assert term in assignment, f"no difference-logic value for {term}"
-        assert assignment[term] == value, f"{term} = {assignment[term]}, expected {value}"
+    failures = kbtest.check(kbtest.parse_fixture(path), kbtest.load_kb())
+    assert not failures, "\n".join(failures)
 
 
-@pytest.mark.parametrize("path", FIXTURES, ids=[str(p.relative_to(HERE)) for p in FIXTURES])
+@pytest.mark.parametrize("path", FIXTURES, ids=IDS)
 def test_named_anonymous_variables_change_nothing(path: Path):
     """The host names the anonymous variables of positive body atoms (kb.name_anonymous_variables):
     the KB as written derives the same atoms and difference-logic values."""
-    consts = expectations(path)[3]
-    assert solve(path, consts, name_anonymous=False) == solve(path, consts)
+    fixture = kbtest.parse_fixture(path)
+    named = kbtest.solve(fixture, kbtest.load_kb().statements)
+    as_written = kbtest.solve(fixture, kbtest.load_kb(name_anonymous=False).statements)
+    assert named.atoms is not None and as_written.atoms is not None, named.messages + as_written.messages
+    assert (as_written.atoms, as_written.assignment) == (named.atoms, named.assignment)
+
+
+# ---------------------------------------------------------------------------
+# The harness itself (situ.kbtest), on a small KB of its own.
+
+RULES = """\
+#const limit = 5.
+#const lower = 0.
+r(X) :- p(X), X > limit.
+pair(X,Y) :- q(X,Y).
+&diff{ x - 0 } <= V :- p(V).
+&diff{ 0 - x } <= -V :- p(V).
+"""
+
+
+def small_kb(tmp_path: Path, rules: str = RULES) -> kbtest.KB:
+    kb = tmp_path / "kb"
+    kb.mkdir(exist_ok=True)
+    (kb / "main.lp").write_text('#include "inputs.lp".\n#include "rules.lp".\n#show.\n')
+    (kb / "inputs.lp").write_text("#defined p/1.\n#defined q/2.\n")
+    (kb / "rules.lp").write_text(rules)
+    return kbtest.load_kb(str(kb / "main.lp"))
+
+
+def fixture(tmp_path: Path, text: str, name: str = "fixture.lp") -> kbtest.Fixture:
+    path = tmp_path / name
+    path.write_text(text)
+    return kbtest.parse_fixture(path)
+
+
+FACTS = "p(7).\nq(1,2).\nq(1,3).\n"
+
+
+def test_plain_directives_pass_and_fail(tmp_path):
+    kb = small_kb(tmp_path)
+    good = fixture(tmp_path, FACTS + "% must: r(7)\n% must_not: r(1)\n% dl: x = 7\n")
+    assert kbtest.check(good, kb) == []
+    bad = fixture(tmp_path, FACTS + "% must: r(1)\n% must_not: r(7)\n% dl: x = 8\n", "bad.lp")
+    failures = kbtest.check(bad, kb)
+    assert [f.split(": ", 1)[1] for f in failures] == ["not derived: r(1)", "derived but must not be: r(7)",
+                                                       "x = 7, expected 8"]
+    assert failures[0].startswith(f"{bad.name}:4:")
+
+
+def test_wildcards(tmp_path):
+    kb = small_kb(tmp_path)
+    good = fixture(tmp_path, FACTS + '% must: pair(1,_)\n% must: pair(_,_)\n% must_not: pair(2,_)\n'
+                                     '% must_not: r("_")\n% must_not: pair(_,1)\n')
+    assert not good.errors and good.must[0].wild and not good.must_not[1].wild
+    assert kbtest.check(good, kb) == []
+    bad = fixture(tmp_path, FACTS + "% must: pair(2,_)\n% must_not: pair(_,3)\n% must_not: r(_)\n", "bad.lp")
+    failures = kbtest.check(bad, kb)
+    assert len(failures) == 3
+    assert failures[0] == f"{bad.name}:4: not derived: pair(2,_)"
+    assert failures[1] == f"{bad.name}:5: derived but must not be: pair(_,3) (derived: pair(1,3))"
+    assert failures[2] == f"{bad.name}:6: derived but must not be: r(_) (derived: r(7))"
+
+
+def test_wildcards_keep_names_with_underscores():
+    assert kbtest._replace_wildcards('must_not(a_b,_,"_",f(_),_X)') == (
+        f'must_not(a_b,{kbtest.WILDCARD}0,"_",f({kbtest.WILDCARD}1),_X)', 2)
+
+
+def test_exact(tmp_path):
+    kb = small_kb(tmp_path)
+    good = fixture(tmp_path, FACTS + "% must: pair(1,2)\n% must: pair(1,3)\n% exact: pair/2\n% exact: r/1\n"
+                                     "% must: r(7)\n")
+    assert kbtest.check(good, kb) == []
+    bad = fixture(tmp_path, FACTS + "% must: pair(1,2)\n% must: pair(1,4)\n% exact: pair/2\n", "bad.lp")
+    failures = kbtest.check(bad, kb)
+    assert failures[-1] == (f"{bad.name}:6: the pair/2 atoms are not exactly the `must` ones; "
+                            "also derived: pair(1,3); not derived: pair(1,4)")
+    none = fixture(tmp_path, "q(1,2).\n% exact: r/1\n", "none.lp")     # exact with no must: no r/1 at all
+    assert kbtest.check(none, kb) == []
+    wild = fixture(tmp_path, FACTS + "% must: pair(1,_)\n% exact: pair/2\n", "wild.lp")
+    assert len(wild.errors) == 1 and wild.errors[0].startswith(f"{wild.name}:4: ") and "wildcard" in wild.errors[0]
+    assert kbtest.check(wild, kb) == wild.errors
+
+
+@pytest.mark.parametrize("line", [
+    "% Must: r(7)", "% MUST_NOT: r(1)", "% mustnot: r(1)", "% must-not: r(1)", "% must not: r(1)",
+    "% mus: r(7)", "%must_nott: r(1)", "% Exact: r/1", "% DL: x = 7", "% cnst: limit=3",
+    "% must: r(7", "% must: r(7))", "% must: R", "% must: 7", "% must: _", "% must_not: r(X)", "% must:",
+    "% dl: x", "% dl: x = a", "% dl: x = 7.5", "% dl: f( = 7",
+    "% const: limit", "% const: limit=abc", "% const: Limit=3", "% const: limit=3 lower=1",
+    "% exact: pair", "% exact: pair/x", "% exact: pair/2, r/1",
+])
+def test_malformed_directive_is_an_error_with_file_and_line(tmp_path, line):
+    kb = small_kb(tmp_path)
+    fx = fixture(tmp_path, FACTS + "% must: r(7)\n" + line + "\n")
+    assert len(fx.errors) == 1, fx.errors
+    assert fx.errors[0].startswith(f"{fx.name}:5: ")
+    assert kbtest.check(fx, kb) == fx.errors
+
+
+@pytest.mark.parametrize("line", [
+    "% not: a missed lane change; l3 = 0.", "% Note: the ego car is alone.", "% Gaps: none across the ego.",
+    "% Input : p/1", "% Sensing: a fixation", "% To: be checked", "% If: so", "% Forgetting: not fixated",
+    "% Constant: speed", "% example: see below", "%* must: r(1) *%", "%% must: r(1)", "% e.g. must: r(1)",
+])
+def test_prose_is_no_directive(tmp_path, line):
+    fx = fixture(tmp_path, FACTS + "% must: r(7)\n" + line + "\n")
+    assert fx.errors == [] and len(fx.must) == 1
+
+
+def test_facts_of_unknown_predicates_fail(tmp_path):
+    kb = small_kb(tmp_path)
+    fx = fixture(tmp_path, "p(7).\nqq(1,2).\npair(5,6).\np(1;2).\nr(1,2).\n% must: r(7)\n")
+    failures = kbtest.check(fx, kb)
+    assert len(failures) == 2, failures
+    assert failures[0].startswith(f"{fx.name}:2: fact of unknown predicate qq/2") and "close: q/2" in failures[0]
+    assert failures[1].startswith(f"{fx.name}:5: fact of unknown predicate r/2") and "r/1" in failures[1]
+
+
+def test_unknown_const_fails_with_the_close_names(tmp_path):
+    kb = small_kb(tmp_path)
+    overridden = fixture(tmp_path, FACTS + "% const: limit=10\n% must_not: r(7)\n% must: pair(1,2)\n")
+    assert kbtest.check(overridden, kb) == []
+    unknown = fixture(tmp_path, FACTS + "% const: limt=10\n% must: r(7)\n", "unknown.lp")
+    assert kbtest.check(unknown, kb) == [f"{unknown.name}:4: the KB has no #const limt; close: limit"]
+
+
+def test_kb_errors_name_the_kb_file_and_line(tmp_path):
+    kb = small_kb(tmp_path, RULES + "bad(X) :- not p(X).\n")
+    failures = kbtest.check(fixture(tmp_path, FACTS + "% must: r(7)\n"), kb)
+    assert "grounding stopped because of errors" in failures[0]
+    rules = str(tmp_path / "kb" / "rules.lp")
+    assert any(f"{rules}:7:1-20: error: unsafe variables in" in f for f in failures), failures
+    assert not any("<block>" in f for f in failures)
+
+
+def test_kb_syntax_error_names_the_kb_file_and_line(tmp_path):
+    with pytest.raises(kbtest.KBError, match=r"rules\.lp:3:\d+(-\d+)?: error: syntax error"):
+        small_kb(tmp_path, "#const limit = 5.\nr(X) :- p(X).\nr(X :- p(X).\n")
+
+
+def test_unsatisfiable_fixture_fails(tmp_path):
+    kb = small_kb(tmp_path, RULES + ":- r(7).\n")
+    fx = fixture(tmp_path, FACTS + "% must: pair(1,2)\n")
+    assert kbtest.check(fx, kb) == [f"{fx.name}: no answer set"]
+
+
+def test_a_fixture_must_require_something(tmp_path):
+    kb = small_kb(tmp_path)
+    fx = fixture(tmp_path, FACTS + "% must_not: r(1)\n")
+    assert len(kbtest.check(fx, kb)) == 1 and "at least one" in kbtest.check(fx, kb)[0]
+
+
+def test_fixture_syntax_error_names_file_and_line(tmp_path):
+    kb = small_kb(tmp_path)
+    fx = fixture(tmp_path, "p(7).\nq(1,.\n% must: r(7)\n")
+    failures = kbtest.check(fx, kb)
+    assert failures and f"{fx.path}:2:" in failures[0], failures
+
+
+def test_close_keyword():
+    assert kbtest.close_keyword("mustnot") == "must_not"
+    assert kbtest.close_keyword("Exact") == "exact"
+    assert kbtest.close_keyword("dll") == "dl"
+    for word in ("not", "so", "to", "note", "gaps", "input", "sensing"):
+        assert kbtest.close_keyword(word) is None, word
