@@ -2,10 +2,12 @@
 % tasks/awareness.lp -- the model comparison (SituMODEL): the driver view
 % against the world view, the diverging elements and the L1-L3 scores.
 %
-% Input : vehicle/3, at/7, rel_long/4, rel_lane/4, rel_order/4, gap/3,
+% Input : vehicle/3, at/7, front/4, usable_to/2, time_until_odd_boundary/2,
+%         rel_long/4, rel_lane/4, rel_order/4, gap/3,
 %         gap_lane/4, possible/3, holds_at/4 (perceived(E), known(E)),
 %         lane_change_task/2, ego/1.
 % Output: relevant_in/3, relevant/2, weight/3, impossible/2, unchecked/2,
+%         time_left/2, urgency/2,
 %         divergence/4, attention_target/2, vehicle_status/3, score/3.
 %
 % Priorities weight what matters for the current task: a lane change the
@@ -94,12 +96,48 @@ impossible(C, T) :- possible(driver, C, T), not possible(world, C, T).
 % missed there rank first (pointing at them is what helps), then this.
 unchecked(change_lane(E,L1,L2,empty(L2)), T) :- impossible(change_lane(E,L1,L2,empty(L2)), T).
 % A lane change is named change_lane(L1,L2,Loc) in the divergences (the ego car is implied).
-divergence(impossible_lane_change, change_lane(L1,L2,Loc), prio_impossible_lane_change, T) :-
-    impossible(change_lane(E,L1,L2,Loc), T), not unchecked(change_lane(E,L1,L2,Loc), T).
-divergence(impossible_lane_change, change_lane(L1,L2,Loc), prio_unchecked_lane_change, T) :-
-    unchecked(change_lane(_,L1,L2,Loc), T).
-divergence(missed_lane_change, change_lane(L1,L2,Loc), prio_missed_lane_change, T) :-
-    possible(world, change_lane(E,L1,L2,Loc), T), not possible(driver, change_lane(E,L1,L2,Loc), T).
+divergence(impossible_lane_change, change_lane(L1,L2,Loc), prio_impossible_lane_change + U, T) :-
+    impossible(change_lane(E,L1,L2,Loc), T), not unchecked(change_lane(E,L1,L2,Loc), T), urgency(U, T).
+divergence(impossible_lane_change, change_lane(L1,L2,Loc), prio_unchecked_lane_change + U, T) :-
+    unchecked(change_lane(_,L1,L2,Loc), T), urgency(U, T).
+divergence(missed_lane_change, change_lane(L1,L2,Loc), prio_missed_lane_change + U, T) :-
+    possible(world, change_lane(E,L1,L2,Loc), T), not possible(driver, change_lane(E,L1,L2,Loc), T), urgency(U, T).
+
+% ---------------------------------------------------------------------------
+% Time-critical priorities: a lane-change divergence matters more the less time
+% is left, until the ego's lane ends (at its current speed) or until the ODD
+% boundary (the take-over budget), whichever comes first. Within the last
+% urgency_horizon_ms its priority grows linearly up to prio_urgency_max more;
+% with the defaults a missed lane change 4 s before the lane end (30 + 48)
+% outranks an unseen car six places ahead on the ego lane (60 + 10 + 5).
+
+%*! urgency_horizon_ms
+Time left (ms) below which the lane-change divergences become more urgent.
+*%
+#const urgency_horizon_ms = 10000.
+
+%*! prio_urgency_max
+The most a lane-change divergence gains in priority when no time is left.
+*%
+#const prio_urgency_max = 80.
+
+%*! time_left(Ms,T)
+Time left for the lane change (ms): the smaller of the time until the ego's front bumper reaches the end of its lane at its current speed (a lane end more than 20 km ahead does not count: kept inside 32 bits) and the time until the ODD boundary. Absent when neither is known.
+*%
+time_budget(B, T) :- ego(E), lane_of(world, E, L, T), usable_to(L, S), front(world, E, F, T),
+                     at(world, E, _, _, _, V, T), V > 0, S - F < 2000000, B = (S - F) * 1000 / V.
+time_budget(B, T) :- time_until_odd_boundary(B, T).
+time_left(B, T) :- time_budget(B, T), not shorter_budget(B, T).
+shorter_budget(B, T) :- time_budget(B, T), time_budget(B2, T), B2 < B.
+
+%*! urgency(U,T)
+What a lane-change divergence gains in priority at frame T: prio_urgency_max x (urgency_horizon_ms - time left) / urgency_horizon_ms within the horizon, prio_urgency_max when no time is left, else 0.
+*%
+urgency(prio_urgency_max * (urgency_horizon_ms - B) / urgency_horizon_ms, T) :-
+    time_left(B, T), B < urgency_horizon_ms, B >= 0.
+urgency(prio_urgency_max, T) :- time_left(B, T), B < 0.
+urgency(0, T) :- now(T), not urgent(T).
+urgent(T) :- time_left(B, T), B < urgency_horizon_ms.
 
 %*! attention_target(X,T)
 The element an HMI should point the driver at: that of the divergence with the highest priority; among equal priorities the least (kind, element) in clingo's term order (the order the host lists the divergences in).
