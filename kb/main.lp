@@ -12,6 +12,7 @@
 #include "tasks/takeover.lp".
 #include "tasks/lane_change.lp".
 #include "tasks/awareness.lp".
+#include "tasks/explain.lp".
 
 #show.
 #show at/7.
@@ -33,3 +34,5 @@
 #show vehicle_status/3.
 #show attention_target/2.
 #show ego_lane_change/5.
+#show because/4.
+#show detail/6.

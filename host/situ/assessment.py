@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from typing import Any
 
 import clingo
@@ -45,6 +45,19 @@ def _text(symbol: clingo.Symbol) -> str:
         args = ",".join(_text(a) for a in arguments)
         return f"{name}({args})" if name else f"({args})"
     return str(symbol)
+
+
+# Units of the values the KB tags (tasks/explain.lp): the tag and the factor to SI.
+UNITS = {"ms": 1 / 1000, "cm": 1 / 100, "cms": 1 / 100}
+
+
+def si_value(symbol: clingo.Symbol) -> Any:
+    """A detail value: ms(N), cm(N), cms(N) to seconds, metres, m/s; anything else as value()."""
+    if symbol.type == SymbolType.Function and len(symbol.arguments) == 1 and symbol.name in UNITS:
+        (n,) = symbol.arguments
+        if n.type == SymbolType.Number:
+            return round(n.number * UNITS[symbol.name], 6)
+    return value(symbol)
 
 
 def value(symbol: clingo.Symbol) -> Any:
@@ -126,6 +139,8 @@ class Divergence:
     kind: str
     element: str
     priority: int
+    because: list[dict] = field(default_factory=list)   # the KB's causes (tasks/explain.lp), in SI units
+    message: str | None = None                          # rendered from the message templates
 
 
 @dataclass
@@ -203,7 +218,21 @@ def element_text(element: clingo.Symbol) -> str:
     return text(element)
 
 
-def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tuple[float, float]]) -> Assessment:
+def causes(model: Model) -> dict[tuple[clingo.Symbol, clingo.Symbol], list[dict]]:
+    """(kind, element) -> its causes, each {"kind": cause, detail: value, ...}, sorted by cause."""
+    found: dict[tuple[clingo.Symbol, clingo.Symbol], dict[clingo.Symbol, dict]] = {}
+    for kind, element, cause in model.get("because"):
+        found.setdefault((kind, element), {}).setdefault(cause, {"kind": text(cause)})
+    for kind, element, cause, key, val in model.get("detail"):
+        entry = found.get((kind, element), {}).get(cause)
+        if entry is not None:
+            entry[text(key)] = si_value(val)
+    return {k: [dict(sorted(c.items(), key=lambda kv: (kv[0] != "kind", kv[0]))) for _, c in sorted(v.items())]
+            for k, v in found.items()}
+
+
+def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tuple[float, float]],
+          messages=None) -> Assessment:
     """The assessment from a model's shown atoms (kb.HOST_SHOW), decoded by position: the view is
     the first argument of a scene atom; kinds, levels, fluents and events are decoded generically."""
     views: dict[str, View] = {"world": View(), "driver": View()}
@@ -261,8 +290,14 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
     # Highest priority first; equal priorities in clingo's term order of (kind, element), the
     # order in which the KB's attention_target/2 takes the first.
     found = sorted(model.get("divergence"), key=lambda d: (-d[2].number, d[0], d[1]))
-    divergences = [Divergence(text(kind), element_text(element), priority.number)
-                   for kind, element, priority in found]
+    why = causes(model)
+    divergences = []
+    for kind, element, priority in found:
+        because = why.get((kind, element), [])
+        d = Divergence(text(kind), element_text(element), priority.number, because)
+        if messages is not None:
+            d = replace(d, message=messages.render(d.kind, d.element, because))
+        divergences.append(d)
     # A score that is no number (the KB's `none`) does not apply in this frame: null.
     scores = dict(sorted((text(level), score(p.number if p.type == SymbolType.Number else None))
                          for level, p in model.get("score")))

@@ -20,6 +20,8 @@ class Config:
     gaze_accuracy_deg: float = 0.6
     # Per-frame time budget for grounding and solving (None: no deadline).
     budget_ms: float | None = None
+    # The language of the divergences' messages (kb/messages/<language>.ini); None: no messages.
+    language: str | None = "en"
 
     def __post_init__(self):
         for name, value in self.consts.items():

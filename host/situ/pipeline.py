@@ -20,6 +20,7 @@ from .facts import Symbols, frame_symbols
 from .frame import Frame, FrameError, Road, is_road_record, parse_frame, parse_road
 from .kb import check_consts
 from .memory import Memory
+from .messages import Messages
 from .perception import Perception
 from .reasoner import Late, Reasoner
 
@@ -35,6 +36,7 @@ class Assessor:
         check_consts(self.config.consts)
         self.reasoner = Reasoner(self.config.clingo_args(), statistics=statistics)
         self.perception = Perception(self.config.gaze_accuracy_deg)
+        self.messages = Messages(self.config.language) if self.config.language else None
         self.memory = Memory(self.config.process_noise, self.config.measurement_noise)
         self.symbols = Symbols()
         self.carried: list[list[clingo.Symbol]] = []   # (view, fluent, value) of the previous frame
@@ -82,7 +84,7 @@ class Assessor:
         dimensions[frame.ego.id] = (frame.ego.dimension[0], frame.ego.dimension[1])
         for row in remembered:
             dimensions.setdefault(row.id, (row.length, row.width))
-        assessment = drain(model, frame.index, frame.t, frame.ego.id, dimensions)
+        assessment = drain(model, frame.index, frame.t, frame.ego.id, dimensions, self.messages)
         self._carry(model, frame)
         t3 = time.perf_counter()
         tm = model.timings

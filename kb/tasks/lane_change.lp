@@ -4,7 +4,7 @@
 %
 % Input : holds_at/4 (the current task), lane_of/4, at/7, adjacent/2,
 %         free/4, free_from/4, free_to/4 (domain/free_space.lp), dimension/3, ego/1.
-% Output: target_lane/3, braking_travel/3, reach/4, candidate/3, possible/3, keep_speed/3, dl_bound/5, and the
+% Output: target_lane/3, braking_travel/3, reach/4, candidate/3, lower_bound/5, upper_bound/5, possible/3, keep_speed/3, dl_bound/5, and the
 %         difference-logic variables target(W,C,T) (the ego's centre station at
 %         the horizon, cm) for every possible lane change C at frame T.
 %
@@ -134,16 +134,38 @@ The possible lane change C can be done at constant speed: the ego car's target i
 dl_bound(W, target(W,C,T), pos(W,Ego,T), 0, T) :- keep_speed(W, C, T), ego(Ego).
 dl_bound(W, pos(W,Ego,T), target(W,C,T), 0, T) :- keep_speed(W, C, T), ego(Ego).
 
-% Behind the lead, ahead of the lag, with headway and standstill distance.
-dl_bound(W, target(W,C,T), pos(W,B,T), -D, T) :- possible(W, C, T), lead(W, C, B, T), ego(Ego),
+% The bounds of a candidate's target station, as plain atoms: the difference
+% constraints below are made of them, and tasks/explain.lp reads them to say
+% why a lane change cannot be done (the tightest bounds and what sets them).
+% The clearance to the vehicle ahead of the location: half lengths, standstill
+% distance and the ego's headway; to the vehicle behind it: the same with that
+% vehicle's speed (it must be able to keep its headway).
+lead_clearance(W, C, B, D, T) :- candidate(W, C, T), lead(W, C, B, T), ego(Ego),
     dimension(B, LB, _), dimension(Ego, LE, _), at(W, Ego, _, _, _, VE, T),
     D = LB/2 + LE/2 + lc_standstill_cm + VE * lc_headway_ms / 1000.
-dl_bound(W, pos(W,A,T), target(W,C,T), -D, T) :- possible(W, C, T), lag(W, C, A, T), ego(Ego),
+lag_clearance(W, C, A, D, T) :- candidate(W, C, T), lag(W, C, A, T), ego(Ego),
     dimension(A, LA, _), dimension(Ego, LE, _), at(W, A, _, _, _, VA, T),
     D = LA/2 + LE/2 + lc_standstill_cm + VA * lc_headway_ms / 1000.
+
+%*! lower_bound(W,C,By,S,T)
+The ego car's centre must be at or ahead of station S (cm) at the horizon for the lane change C: By = lag(A) (clear of the vehicle A behind the location, projected) or braking (the most the ego can brake).
+*%
+lower_bound(W, C, lag(A), P + D, T) :- lag_clearance(W, C, A, D, T), projected(W, A, P, T).
+lower_bound(W, C, braking, Lo, T)   :- candidate(W, C, T), reach(W, Lo, _, T).
+
+%*! upper_bound(W,C,By,S,T)
+The ego car's centre must be at or behind station S (cm) at the horizon: By = lead(B) (clear of the vehicle B ahead of the location), accelerating (the most the ego can gain) or lane_end (before the end of the target lane).
+*%
+upper_bound(W, C, lead(B), P - D, T)  :- lead_clearance(W, C, B, D, T), projected(W, B, P, T).
+upper_bound(W, C, accelerating, Hi, T) :- candidate(W, C, T), reach(W, _, Hi, T).
+upper_bound(W, change_lane(Ego,L1,L2,Loc), lane_end, S, T) :- candidate(W, change_lane(Ego,L1,L2,Loc), T),
+    usable_to(L2, End), dimension(Ego, LE, _), S = End - LE/2 - lc_standstill_cm.
+
+% Behind the lead, ahead of the lag, with headway and standstill distance.
+dl_bound(W, target(W,C,T), pos(W,B,T), -D, T) :- possible(W, C, T), lead_clearance(W, C, B, D, T).
+dl_bound(W, pos(W,A,T), target(W,C,T), -D, T) :- possible(W, C, T), lag_clearance(W, C, A, D, T).
 % Within the ego's reach over the horizon.
 dl_bound(W, target(W,C,T), pos(W,Ego,T), Hi - P, T) :- possible(W, C, T), ego(Ego), reach(W, _, Hi, T), projected(W, Ego, P, T).
 dl_bound(W, pos(W,Ego,T), target(W,C,T), P - Lo, T) :- possible(W, C, T), ego(Ego), reach(W, Lo, _, T), projected(W, Ego, P, T).
 % Before the end of the target lane.
-dl_bound(W, target(W,change_lane(Ego,L1,L2,Loc),T), 0, S, T) :- possible(W, change_lane(Ego,L1,L2,Loc), T),
-    usable_to(L2, End), dimension(Ego, LE, _), S = End - LE/2 - lc_standstill_cm.
+dl_bound(W, target(W,C,T), 0, S, T) :- possible(W, C, T), upper_bound(W, C, lane_end, S, T).

@@ -1,0 +1,87 @@
+"""Messages for an HMI, rendered from the templates of kb/messages/<language>.ini.
+
+The templates are the only place where message text lives (a designer edits them; no code
+changes): for a divergence, the first of its causes (by name) with a template `KIND.CAUSE`, else
+`KIND`, else `default`, formatted with the cause's details (tasks/explain.lp, in SI units), the
+element and the kind. Values with a [words] entry (`FIELD.VALUE` or `VALUE`) are replaced by it;
+a capitalised field name ({Type}) capitalises the value; an unknown field shows as "?".
+"""
+
+from __future__ import annotations
+
+import configparser
+import string
+from pathlib import Path
+
+from .kb import kb_dir
+
+
+class MessageError(ValueError):
+    """A template file is missing or malformed."""
+
+
+def languages() -> list[str]:
+    """The languages the KB has templates for (kb/messages/*.ini)."""
+    return sorted(p.stem for p in (kb_dir() / "messages").glob("*.ini"))
+
+
+class _Formatter(string.Formatter):
+    def __init__(self, words: dict[str, str]):
+        self.words = words
+
+    def get_value(self, key, args, kwargs):
+        if isinstance(key, int):
+            return "?"
+        name = key.lower() if key[:1].isupper() else key
+        if name not in kwargs:
+            return "?"
+        val = kwargs[name]
+        if isinstance(val, str):
+            val = self.words.get(f"{name}.{val}", self.words.get(val, val))
+            if key[:1].isupper():
+                val = val[:1].upper() + val[1:]
+        return val
+
+    def format_field(self, value, format_spec):
+        try:
+            return super().format_field(value, format_spec)
+        except (ValueError, TypeError):
+            return str(value)
+
+
+class Messages:
+    """The templates of one language."""
+
+    def __init__(self, language: str = "en", path: str | Path | None = None):
+        self.language = language
+        self.path = Path(path) if path else kb_dir() / "messages" / f"{language}.ini"
+        if not self.path.exists():
+            raise MessageError(f"no message templates for language {language!r} ({self.path}); "
+                               f"available: {', '.join(languages()) or 'none'}")
+        parser = configparser.ConfigParser(interpolation=None, delimiters=("=",))
+        parser.optionxform = str
+        try:
+            parser.read(self.path, encoding="utf-8")
+        except configparser.Error as err:
+            raise MessageError(f"{self.path}: {err}") from None
+        if not parser.has_section("messages"):
+            raise MessageError(f"{self.path}: no [messages] section")
+        self.templates = dict(parser.items("messages"))
+        self.words = dict(parser.items("words")) if parser.has_section("words") else {}
+        self._format = _Formatter(self.words)
+
+    def template(self, kind: str, causes: list[dict]) -> tuple[str | None, dict]:
+        for cause in causes:
+            found = self.templates.get(f"{kind}.{cause.get('kind')}")
+            if found is not None:
+                return found, cause
+        return self.templates.get(kind, self.templates.get("default")), (causes[0] if causes else {})
+
+    def render(self, kind: str, element: str, causes: list[dict]) -> str | None:
+        """The message of one divergence (None when no template fits)."""
+        template, cause = self.template(kind, causes)
+        if template is None:
+            return None
+        fields = {**{k: v for k, v in cause.items() if k != "kind"}, "kind": kind, "element": element,
+                  "cause": cause.get("kind")}
+        return " ".join(self._format.vformat(template, (), fields).split())
