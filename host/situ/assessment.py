@@ -219,16 +219,22 @@ def element_text(element: clingo.Symbol) -> str:
 
 
 def causes(model: Model) -> dict[tuple[clingo.Symbol, clingo.Symbol], list[dict]]:
-    """(kind, element) -> its causes, each {"kind": cause, detail: value, ...}, sorted by cause."""
+    """(kind, element) -> its causes, each {"kind": cause, detail: value, ...}, sorted by cause; a
+    detail with several values (e.g. both vehicles of a gap) is a sorted list."""
     found: dict[tuple[clingo.Symbol, clingo.Symbol], dict[clingo.Symbol, dict]] = {}
     for kind, element, cause in model.get("because"):
-        found.setdefault((kind, element), {}).setdefault(cause, {"kind": text(cause)})
+        found.setdefault((kind, element), {}).setdefault(cause, {})
     for kind, element, cause, key, val in model.get("detail"):
         entry = found.get((kind, element), {}).get(cause)
         if entry is not None:
-            entry[text(key)] = si_value(val)
-    return {k: [dict(sorted(c.items(), key=lambda kv: (kv[0] != "kind", kv[0]))) for _, c in sorted(v.items())]
-            for k, v in found.items()}
+            entry.setdefault(text(key), []).append(si_value(val))
+    out = {}
+    for k, by_cause in found.items():
+        out[k] = [{"kind": text(cause),
+                   **{key: vals[0] if len(vals) == 1 else sorted(vals, key=lambda v: (str(type(v)), v))
+                      for key, vals in sorted(details.items())}}
+                  for cause, details in sorted(by_cause.items())]
+    return out
 
 
 def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tuple[float, float]],

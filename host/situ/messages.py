@@ -36,6 +36,11 @@ class _Formatter(string.Formatter):
         if name not in kwargs:
             return "?"
         val = kwargs[name]
+        if isinstance(val, list):     # several values, e.g. both vehicles of a gap
+            return ", ".join(str(self._word(name, v, key)) for v in val)
+        return self._word(name, val, key)
+
+    def _word(self, name: str, val, key: str):
         if isinstance(val, str):
             val = self.words.get(f"{name}.{val}", self.words.get(val, val))
             if key[:1].isupper():

@@ -119,13 +119,25 @@ because(phantom_gap, gap(A,B), moved_in_unseen, T)       :- in_gap(A, B, X, T), 
 because(phantom_gap, gap(A,B), vehicle_in_gap, T)        :- in_gap(A, B, X, T), seen_before(X, T), not moved_in(X, _, T).
 detail(phantom_gap, gap(A,B), C, vehicle, X, T) :- because(phantom_gap, gap(A,B), C, T), in_gap(A, B, X, T).
 detail(phantom_gap, gap(A,B), moved_in_unseen, t, ms(Ms), T) :- in_gap(A, B, X, T), moved_in(X, Ms, T).
-because(phantom_gap, gap(A,B), not_adjacent, T) :- divergence(phantom_gap, gap(A,B), _, T), not in_gap(A, B, _, T).
+% A or B has left the gap's lane (unseen by the driver): to which lane, and when.
+left_gap(A, B, X, L2, T) :- divergence(phantom_gap, gap(A,B), _, T), gap_lane(driver, gap(A,B), L, T),
+                            gap_member(A, B, X), lane_of(world, X, L2, T), L2 != L.
+gap_member(A, B, A) :- divergence(phantom_gap, gap(A,B), _, _).
+gap_member(A, B, B) :- divergence(phantom_gap, gap(A,B), _, _).
+because(phantom_gap, gap(A,B), vehicle_left, T) :- left_gap(A, B, _, _, T).
+detail(phantom_gap, gap(A,B), vehicle_left, vehicle, X, T) :- left_gap(A, B, X, _, T).
+detail(phantom_gap, gap(A,B), vehicle_left, to, L2, T) :- left_gap(A, B, _, L2, T).
+detail(phantom_gap, gap(A,B), vehicle_left, t, ms(Ms), T) :-
+    left_gap(A, B, X, _, T), holds_at(world, last_lane_change(X), lc(_,_,Ms), T).
+because(phantom_gap, gap(A,B), not_adjacent, T) :- divergence(phantom_gap, gap(A,B), _, T), not in_gap(A, B, _, T),
+                                                   not left_gap(A, B, _, _, T).
 
 % ---------------------------------------------------------------------------
 % Lane changes: why a lane change of one view is not possible in the other.
 % For the view W that lacks it (the world for an impossible lane change, the
 % driver for a missed one): no lane-change task; the location is not free (a
-% vehicle is in it, or it does not exist there); it is out of reach; or the
+% vehicle that bounds it is elsewhere, or another vehicle is in it); it is out
+% of reach; or the
 % bounds of its difference constraints leave no room (the tightest lower and
 % upper bound and what sets them).
 
@@ -134,13 +146,32 @@ lacks(driver, missed_lane_change, L1, L2, Loc, T)    :- divergence(missed_lane_c
 
 because(K, change_lane(L1,L2,Loc), no_task, T) :- lacks(W, K, L1, L2, Loc, T), not lane_change_task(W, T).
 
-% The location is not free in W: the vehicle that takes it.
+% The location is not free in W. Either a vehicle that bounds it (the one behind
+% or ahead of it) is not on that lane in W (in the driver's view: believed
+% elsewhere; in the world: it has moved away), or another vehicle is in it.
 taken(W, K, L1, L2, Loc, T) :- lacks(W, K, L1, L2, Loc, T), lane_change_task(W, T), not free(W, L2, Loc, T).
-taken_by(W, K, L1, L2, gap(A,B), X, T) :- taken(W, K, L1, L2, gap(A,B), T), next(W, A, X, T), X != B.
-taken_by(W, K, L1, L2, behind(B), X, T) :- taken(W, K, L1, L2, behind(B), T), first(W, L2, X, T), X != B.
-taken_by(W, K, L1, L2, ahead(A), X, T)  :- taken(W, K, L1, L2, ahead(A), T), last(W, L2, X, T), X != A.
+bounded_by(W, K, L1, L2, gap(A,B), A, T) :- taken(W, K, L1, L2, gap(A,B), T).
+bounded_by(W, K, L1, L2, gap(A,B), B, T) :- taken(W, K, L1, L2, gap(A,B), T).
+bounded_by(W, K, L1, L2, behind(B), B, T) :- taken(W, K, L1, L2, behind(B), T).
+bounded_by(W, K, L1, L2, ahead(A), A, T)  :- taken(W, K, L1, L2, ahead(A), T).
+elsewhere(W, K, L1, L2, Loc, X, LX, T) :- bounded_by(W, K, L1, L2, Loc, X, T), lane_of(W, X, LX, T), LX != L2.
+absent(W, K, L1, L2, Loc, X, T) :- bounded_by(W, K, L1, L2, Loc, X, T), not vehicle(W, X, T).
+moved_off(W, K, L1, L2, Loc, T) :- elsewhere(W, K, L1, L2, Loc, _, _, T).
+moved_off(W, K, L1, L2, Loc, T) :- absent(W, K, L1, L2, Loc, _, T).
+because(K, change_lane(L1,L2,Loc), vehicle_elsewhere, T) :- elsewhere(_, K, L1, L2, Loc, _, _, T).
+detail(K, change_lane(L1,L2,Loc), vehicle_elsewhere, vehicle, X, T) :- elsewhere(_, K, L1, L2, Loc, X, _, T).
+detail(K, change_lane(L1,L2,Loc), vehicle_elsewhere, lane, LX, T) :- elsewhere(_, K, L1, L2, Loc, _, LX, T).
+% Not in the view at all: in the driver's view never seen or forgotten, in the world gone.
+because(K, change_lane(L1,L2,Loc), vehicle_absent, T) :- absent(_, K, L1, L2, Loc, _, T).
+detail(K, change_lane(L1,L2,Loc), vehicle_absent, vehicle, X, T) :- absent(_, K, L1, L2, Loc, X, T).
+taken_by(W, K, L1, L2, gap(A,B), X, T) :- taken(W, K, L1, L2, gap(A,B), T), not moved_off(W, K, L1, L2, gap(A,B), T),
+                                          next(W, A, X, T), X != B.
+taken_by(W, K, L1, L2, behind(B), X, T) :- taken(W, K, L1, L2, behind(B), T), not moved_off(W, K, L1, L2, behind(B), T),
+                                           first(W, L2, X, T), X != B.
+taken_by(W, K, L1, L2, ahead(A), X, T)  :- taken(W, K, L1, L2, ahead(A), T), not moved_off(W, K, L1, L2, ahead(A), T),
+                                           last(W, L2, X, T), X != A.
 taken_by(W, K, L1, L2, empty(L2), X, T) :- taken(W, K, L1, L2, empty(L2), T), first(W, L2, X, T).
-because(K, change_lane(L1,L2,Loc), location_taken, T) :- taken(_, K, L1, L2, Loc, T).
+because(K, change_lane(L1,L2,Loc), location_taken, T) :- taken_by(_, K, L1, L2, Loc, _, T).
 detail(K, change_lane(L1,L2,Loc), location_taken, vehicle, X, T) :- taken_by(_, K, L1, L2, Loc, X, T).
 % In the driver's view: is that vehicle still there (sensed now, at a remembered
 % place) or not there at all (a phantom of the driver's memory)?
