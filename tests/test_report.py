@@ -50,7 +50,9 @@ def test_single_drive_report(one_drive, tmp_path):
     assert main(["report", str(one_drive), "--out", str(out)]) == 0
     html = out.read_text(encoding="utf-8")
     pngs = _pngs(html)
-    assert len(pngs) == 2  # L1-L3 over time, the bird's-eye view at the key frames
+    assert len(pngs) == 1 + 3  # L1-L3 over time, the bird's-eye view at each key frame (TOR, take-over, lane change)
+    assert "What the HMI would show" in html and "not seen yet" in html   # the messages over time
+    assert html.count('<div class="causes">') == 3 and "because:" in html   # the causes beside each view
     for png in pngs:
         _check_png(png)
     assert not re.search(r'(src|href)="https?:', html)  # self-contained
@@ -73,7 +75,7 @@ def test_batch_report(tmp_path):
     report.write_report(study, out)
     html = out.read_text(encoding="utf-8")
     pngs = _pngs(html)
-    assert len(pngs) == 3 + 2 * 2  # 3 distribution figures, 2 figures per drive
+    assert len(pngs) == 3 + 2 * (1 + 3)  # 3 distribution figures, per drive the levels and 3 key frames
     for png in pngs:
         _check_png(png)
     assert "broken" in html and "not valid JSON" in html
@@ -123,6 +125,17 @@ def _birdseye_assessment():
                           "divergences": [{"kind": "phantom_gap", "element": "gap(a,b)", "priority": 80}]}}
 
 
+def test_message_timeline_groups_the_first_divergence():
+    def frame(t, *divs):
+        return {"t": t, "awareness": {"divergences": [{"kind": k, "element": e, "message": m} for k, e, m in divs]}}
+
+    frames = [frame(0.0), frame(0.1, ("a", "v1", "v1 (30)"), ("b", "v2", "x")), frame(0.2, ("a", "v1", "v1 (29)")),
+              frame(0.3, ("b", "v2", "v2!")), frame(0.4)]
+    assert report.message_timeline(frames) == [
+        {"from": 0.1, "to": 0.2, "kind": "a", "element": "v1", "message": "v1 (30)"},
+        {"from": 0.3, "to": 0.3, "kind": "b", "element": "v2", "message": "v2!"}]
+
+
 def test_birdseye_lane_end_labels_above_the_ring_and_the_legend():
     a = _birdseye_assessment()
     records = [{"road": {"lanes": [-1, -2, -3], "lane_ends": [{"lane": -3, "x": 180.0}]}}]
@@ -160,4 +173,4 @@ def test_report_renders_in_headless_chromium(one_drive, tmp_path):
                            f"--user-data-dir={tmp_path / 'chromium'}", "--dump-dom", probe.as_uri()],
                           capture_output=True, text=True, timeout=120)
     title = re.search(r"<title>(.*?)</title>", done.stdout, re.S)
-    assert title and title.group(1).split(",") == ["ok", "ok"], done.stdout[:300]
+    assert title and title.group(1).split(",") == ["ok"] * 4, done.stdout[:300]

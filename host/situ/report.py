@@ -331,10 +331,21 @@ def _legend_handles():
     ]
 
 
-def plot_birdseye(assessments: list[dict], row: dict, title: str, records: list[dict] | None = None) -> str | None:
-    """The road from above at the TOR, the take-over and the lane change (a PNG)."""
-    fig = birdseye_figure(assessments, row, title, records)
-    return None if fig is None else _png(fig)
+def key_frames(assessments: list[dict], row: dict) -> list[tuple[str, dict]]:
+    """(label, assessment) at the TOR, the take-over and the lane change (else the first and last frame)."""
+    kt = _key_times(row)
+    frames = [(label, _frame_at(assessments, kt[key])) for key, label, _ in KEY_EVENTS if kt[key] is not None]
+    if not frames and assessments:
+        frames = [("first frame", assessments[0]), ("last frame", assessments[-1])]
+    return frames
+
+
+def plot_birdseye(assessments: list[dict], row: dict, title: str, records: list[dict] | None = None) -> list[tuple[str, dict, str]]:
+    """The road from above at each key frame: (label, assessment, PNG) per frame, on one lane layout."""
+    frames = key_frames(assessments, row)
+    centres = sv.lane_centres([a for _, a in frames]) or sv.lane_centres(assessments)
+    return [(label, a, _png(birdseye_figure(assessments, row, f"{title}: {label}", records, [(label, a)], centres)))
+            for label, a in frames]
 
 
 def lane_ends_of(records: list[dict] | None) -> dict[int, float]:
@@ -348,25 +359,73 @@ def lane_ends_of(records: list[dict] | None) -> dict[int, float]:
     return ends
 
 
-def birdseye_figure(assessments: list[dict], row: dict, title: str, records: list[dict] | None = None):
-    """The figure of plot_birdseye (None when there is nothing to draw)."""
-    kt = _key_times(row)
-    frames = [(label, _frame_at(assessments, kt[key])) for key, label, _ in KEY_EVENTS if kt[key] is not None]
-    if not frames and assessments:
-        frames = [("first frame", assessments[0]), ("last frame", assessments[-1])]
+def birdseye_figure(assessments: list[dict], row: dict, title: str, records: list[dict] | None = None,
+                    frames: list[tuple[str, dict]] | None = None, centres: dict[int, float] | None = None):
+    """The road from above at the given frames (default: the key frames), one row each; None when
+    there is nothing to draw."""
+    frames = key_frames(assessments, row) if frames is None else frames
     if not frames:
         return None
     plt = _plt()
-    centres = sv.lane_centres([a for _, a in frames]) or sv.lane_centres(assessments)
+    centres = centres or sv.lane_centres([a for _, a in frames]) or sv.lane_centres(assessments)
     records_by_t = {round(float(r["t"]), 6): r for r in records or [] if "t" in r}
-    fig, axes = plt.subplots(len(frames), 1, figsize=(11, 2.3 * len(frames) + 0.6), squeeze=False)
+    fig, axes = plt.subplots(len(frames), 1, figsize=(11, 2.3 * len(frames) + 0.9), squeeze=False)
     for ax, (label, a) in zip(axes[:, 0], frames):
         _draw_birdseye(ax, a, centres, label, records_by_t, lane_ends_of(records))
     fig.legend(handles=_legend_handles(), loc="lower center", ncol=5, fontsize=8,
                frameon=False, bbox_to_anchor=(0.5, -0.02))
     fig.suptitle(title, x=0.01, ha="left", fontsize=10)
-    fig.tight_layout(rect=(0, 0.07, 1, 0.97))
+    fig.tight_layout(rect=(0, 0.16 if len(frames) == 1 else 0.07, 1, 0.97))
     return fig
+
+
+def message_timeline(assessments: list[dict]) -> list[dict]:
+    """What the HMI would show over the drive: the first divergence, as intervals {from, to, kind,
+    element, message} of consecutive frames with the same first divergence (its message as it
+    read at the start of the interval)."""
+    out: list[dict] = []
+    for a in assessments:
+        divergences = (a.get("awareness") or {}).get("divergences") or []
+        top = divergences[0] if divergences else None
+        key = None if top is None else (top.get("kind"), top.get("element"))
+        t = float(a.get("t", 0.0))
+        if out and out[-1]["key"] == key:
+            out[-1]["to"] = t
+        else:
+            out.append({"key": key, "from": t, "to": t, "message": None if top is None else top.get("message")})
+    return [{"from": i["from"], "to": i["to"], "kind": i["key"][0], "element": i["key"][1], "message": i["message"]}
+            for i in out if i["key"] is not None]
+
+
+def _causes_html(a: dict, limit: int = 5) -> str:
+    """The first divergences of one frame with their messages and causes."""
+    divergences = (a.get("awareness") or {}).get("divergences") or []
+    if not divergences:
+        return '<p class="meta">no divergences: the driver\'s picture matches the scene</p>'
+    items = []
+    for d in divergences[:limit]:
+        causes = "; ".join(
+            html.escape(c.get("kind", "")) + (" (" + ", ".join(f"{html.escape(k)} = {html.escape(str(v))}"
+                                                              for k, v in c.items() if k != "kind") + ")"
+                                              if len(c) > 1 else "")
+            for c in d.get("because") or [])
+        items.append(f"<li><b>{html.escape(str(d.get('message') or d.get('kind')))}</b><br>"
+                     f"<span class=\"meta\">{html.escape(str(d.get('kind')))} {html.escape(str(d.get('element')))} "
+                     f"(priority {d.get('priority')})</span>"
+                     + (f"<br><span class=\"why\">because: {causes}</span>" if causes else "") + "</li>")
+    more = len(divergences) - limit
+    return "<ol>" + "".join(items) + "</ol>" + (f'<p class="meta">… and {more} more</p>' if more > 0 else "")
+
+
+def _timeline_html(assessments: list[dict]) -> str:
+    rows = message_timeline(assessments)
+    if not rows:
+        return "<p>No message: the driver's picture matched the scene throughout.</p>"
+    body = "".join(f"<tr><td>{r['from']:.1f}</td><td>{r['to']:.1f}</td><td class=\"l\">{html.escape(str(r['message']))}</td>"
+                   f"<td class=\"l\">{html.escape(str(r['kind']))}</td><td class=\"l\">{html.escape(str(r['element']))}</td></tr>"
+                   for r in rows)
+    return ("<table class=\"messages\"><thead><tr><th>from [s]</th><th>to [s]</th><th class=\"l\">message (first divergence, at its start)</th>"
+            f"<th class=\"l\">kind</th><th class=\"l\">element</th></tr></thead><tbody>{body}</tbody></table>")
 
 
 def _num(series):
@@ -469,6 +528,8 @@ table{border-collapse:collapse;font-size:12px;margin:8px 0}th,td{border:1px soli
 th{background:#f4f4f4}td.l,th.l{text-align:left}tr.err td{background:#fdecea}
 img{max-width:100%;display:block;margin:6px 0 2px}figure{margin:10px 0}figcaption{font-size:12px;color:#555}
 .kv{display:flex;flex-wrap:wrap;gap:6px 18px;font-size:13px}.kv span b{color:#000}
+.frame{display:flex;gap:14px;align-items:flex-start}.frame figure{flex:0 0 68%}.causes{font-size:12px}
+.causes ol{padding-left:18px;margin:4px 0}.causes li{margin-bottom:6px}.why{color:#444}h4{font-size:13px;margin:14px 0 4px}
 """
 
 _TABLE_COLS = [
@@ -535,12 +596,14 @@ def _drive_section(drive: dict, records: list[dict] | None = None) -> str:
     parts.append(f"<figure>{_img(plot_levels(assessments, rows, f'{name}: awareness over time'), f'{name} levels')}"
                  "<figcaption>L1 perception, L2 interpretation, L3 projection per frame; below, the divergences "
                  "per frame by kind. Shaded: the window TOR → lane change.</figcaption></figure>")
+    parts.append(f"<h4>What the HMI would show</h4>{_timeline_html(assessments)}")
     for row in rows:
-        png = plot_birdseye(assessments, row, f"{name}: the road from above", records)
-        if png:
-            parts.append(f"<figure>{_img(png, f'{name} bird view')}<figcaption>Filled: the sensed (world) "
-                         "positions, coloured by the driver's awareness of each vehicle; dashed: where the driver "
-                         "believes them; yellow ring: the attention target.</figcaption></figure>")
+        for label, a, png in plot_birdseye(assessments, row, f"{name}: the road from above", records):
+            parts.append(f'<div class="frame"><figure>{_img(png, f"{name} bird view at the {label}")}'
+                         "<figcaption>Filled: the sensed (world) positions, coloured by the driver's awareness of "
+                         "each vehicle; dashed: where the driver believes them; yellow ring: the attention "
+                         f'target.</figcaption></figure><div class="causes"><h4>At the {html.escape(label)} '
+                         f"(t = {float(a.get('t', 0.0)):.1f} s)</h4>{_causes_html(a)}</div></div>")
     return "\n".join(parts)
 
 
