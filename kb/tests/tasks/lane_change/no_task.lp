@@ -9,3 +9,5 @@ row_first(-3,r("ego",sensed),1).
 % must: free(world,-2,empty(-2),1)
 % must_not: candidate(world,change_lane("ego",-3,-2,empty(-2)),1)
 % must_not: possible(world,change_lane("ego",-3,-2,empty(-2)),1)
+% must_not: braking_travel(_,_,1)
+% must_not: projected(_,_,_,1)
