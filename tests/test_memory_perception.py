@@ -96,3 +96,20 @@ def test_no_rounding_moves_a_probability_or_duration_across_a_threshold():
     assert ppm(0.4999999) == 500000                   # not above stays not above
     assert ppm(1.0) == 1_000_000 and ppm(0.0) == 0
     assert ms_down(149.9) == 149 < 150 and ms_down(150.0) == 150   # D >= fixation_min_ms as on the float
+
+
+def test_a_lane_that_only_ends_is_a_lane():
+    """A road line with lane ends but no lane list: the ending lane is fed as a lane even when no
+    vehicle uses it, so the KB can project a lane change into it and knows where it ends."""
+    from situ.facts import Symbols, frame_symbols
+    from situ.frame import parse_frame, parse_road
+
+    road = parse_road({"road": {"lane_ends": [{"lane": -3, "x": 900.0}]}})
+    record = {"t": 0.0, "ego": {"ID": "ego", "type": "car", "position": [500.0, -4.8, 0.0], "orientation": [0, 0, 0],
+                                "velocities": [25.0, 0, 0], "indicator_left": False, "indicator_right": False,
+                                "acceleration": 0.0, "current_speed_limit": 120, "current_lane": -2},
+              "automation": {"takeover_request": False, "time_until_odd_boundary": 30.0, "criticality_level": 0,
+                             "takeover_reason": "", "ego_automation_state": True}, "vehicles": []}
+    frame = parse_frame(record, road=road)
+    facts = {str(s) for s in frame_symbols(frame, road, 0, None, [], {}, [], Symbols())}
+    assert {"lane(-2)", "lane(-3)", "lane_end(-3,90000)"} <= facts

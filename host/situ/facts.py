@@ -285,6 +285,8 @@ def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
         rows.setdefault(m.lane, []).append((x, 1, m.id, cache.row(m.id, True)))
         used.add(m.lane)
 
+    if lanes is None and road is not None:   # a lane that ends is a lane, used or not
+        used.update(end.lane for end in road.lane_ends)
     for lane in sorted(lanes if lanes is not None else used):
         out.append(Function("lane", [N(lane)]))
     if road is not None:
