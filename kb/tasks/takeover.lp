@@ -65,6 +65,10 @@ occurs_at(W, takeover_request_start, T) :- switch_on(W, takeover_request, T).
 initiates(W, takeover_request_start, takeover_request, true, T) :- occurs_at(W, takeover_request_start, T).
 initiates(W, takeover_request_start, curr_task(build_sit_aware), true, T) :-
     occurs_at(W, takeover_request_start, T), not obs(W, automation, false, T).
+% A request that reaches a driver who already drives (took over before hearing
+% it) calls for the lane change at once, as at a first frame.
+initiates(W, takeover_request_start, curr_task(change_lane), true, T) :-
+    occurs_at(W, takeover_request_start, T), obs(W, automation, false, T).
 
 %*! takeover_request_end
 Event: the take-over request is withdrawn or expired. While the automation still drives, it ends the task of building situation awareness: no take-over is due any more.
