@@ -15,4 +15,5 @@ row_first(-2,r("ego",sensed),1).
 % must: score(l3,0,1)
 % must: score(l1,1000,1)
 % must: score(l2,1000,1)
+% exact: score/3
 % must_not: possible(driver,change_lane("ego",-2,-1,empty(-1)),1)
