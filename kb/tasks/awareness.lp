@@ -125,7 +125,7 @@ The most a lane-change divergence gains in priority when no time is left.
 Time left for the lane change (ms): the smaller of the time until the ego's front bumper reaches the end of its lane at its current speed (a lane end more than 20 km ahead does not count: kept inside 32 bits) and the time until the ODD boundary. Absent when neither is known.
 *%
 time_budget(B, T) :- ego(E), lane_of(world, E, L, T), usable_to(L, S), front(world, E, F, T),
-                     at(world, E, _, _, _, V, T), V > 0, S - F < 2000000, B = (S - F) * 1000 / V.
+                     at(world, E, _, _, _, V, T), V > 0, S - F <= 2000000, B = (S - F) * 1000 / V.
 time_budget(B, T) :- time_until_odd_boundary(B, T).
 time_left(B, T) :- time_budget(B, T), not shorter_budget(B, T).
 shorter_budget(B, T) :- time_budget(B, T), time_budget(B2, T), B2 < B.
@@ -134,10 +134,11 @@ shorter_budget(B, T) :- time_budget(B, T), time_budget(B2, T), B2 < B.
 What a lane-change divergence gains in priority at frame T: prio_urgency_max x (urgency_horizon_ms - time left) / urgency_horizon_ms within the horizon, prio_urgency_max when no time is left, else 0.
 *%
 urgency(prio_urgency_max * (urgency_horizon_ms - B) / urgency_horizon_ms, T) :-
-    time_left(B, T), B < urgency_horizon_ms, B >= 0.
-urgency(prio_urgency_max, T) :- time_left(B, T), B < 0.
+    time_left(B, T), B < urgency_horizon_ms, B > 0.
+urgency(prio_urgency_max, T) :- time_left(B, T), B <= 0.
 urgency(0, T) :- now(T), not urgent(T).
 urgent(T) :- time_left(B, T), B < urgency_horizon_ms.
+urgent(T) :- time_left(B, T), B <= 0.
 
 %*! attention_target(X,T)
 The element an HMI should point the driver at: that of the divergence with the highest priority; among equal priorities the least (kind, element) in clingo's term order (the order the host lists the divergences in).
@@ -165,8 +166,12 @@ n_correct(N, T)  :- now(T), N = #count{ E : relevant(E, T), believed(E, T),
                                          not wrong_belief(E, T) }.
 relevant_lane(L, T) :- ego(Ego), lane_of(world, Ego, LE, T), lane(L), adjacent(L, LE).
 relevant_lane(L, T) :- ego(Ego), lane_of(world, Ego, L, T).
-n_world_gaps(N, T) :- now(T), N = #count{ G : gap(world, G, T), gap_lane(world, G, L, T), relevant_lane(L, T) }.
-n_seen_gaps(N, T)  :- now(T), N = #count{ G : gap(world, G, T), gap_lane(world, G, L, T), relevant_lane(L, T), gap(driver, G, T) }.
+% A gap counts for L2 where the take-over happens: on a relevant lane, next to a
+% task-relevant vehicle (as phantom gaps do), not 300 m ahead.
+relevant_gap(gap(A,B), T) :- gap_lane(world, gap(A,B), L, T), relevant_lane(L, T), relevant(A, T).
+relevant_gap(gap(A,B), T) :- gap_lane(world, gap(A,B), L, T), relevant_lane(L, T), relevant(B, T).
+n_world_gaps(N, T) :- now(T), N = #count{ G : relevant_gap(G, T) }.
+n_seen_gaps(N, T)  :- now(T), N = #count{ G : relevant_gap(G, T), gap(driver, G, T) }.
 n_phantom(N, T)    :- now(T), N = #count{ G : divergence(phantom_gap, G, _, T) }.
 n_proj_union(N, T) :- now(T), N = #count{ C : possible(world, C, T) ; C : possible(driver, C, T) }.
 n_proj_both(N, T)  :- now(T), N = #count{ C : possible(world, C, T), possible(driver, C, T) }.
@@ -178,7 +183,7 @@ ratio_needed(C + S, N + G + P) :- n_correct(C, T), n_seen_gaps(S, T), n_relevant
 ratio_needed(B, U) :- n_proj_both(B, T), n_proj_union(U, T).
 
 %*! score(Level,Permille,T)
-Awareness scores: l1 perception (the relevant vehicles the driver has in mind), l2 interpretation (the relevant vehicles believed on the right lane at about the right place, and the gaps on the relevant lanes, against phantom gaps), l3 projection (agreement of the possible lane changes, Jaccard index). 1000 = fully aware; a level with nothing to know is 1000. l3 is `none` (null in the output: "no task") while neither view has a lane-change task: there is nothing to project, which is not perfect projection.
+Awareness scores: l1 perception (the relevant vehicles the driver has in mind), l2 interpretation (the relevant vehicles believed on the right lane at about the right place, and the gaps next to relevant vehicles on the relevant lanes, against phantom gaps), l3 projection (agreement of the possible lane changes, Jaccard index). 1000 = fully aware; a level with nothing to know is 1000. l3 is `none` (null in the output: "no task") while neither view has a lane-change task: there is nothing to project, which is not perfect projection.
 *%
 score(l1, R, T) :- n_known(K, T), n_relevant(N, T), ratio(K, N, R).
 score(l2, R, T) :- n_correct(C, T), n_seen_gaps(S, T), n_relevant(N, T), n_world_gaps(G, T), n_phantom(P, T),
