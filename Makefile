@@ -1,5 +1,7 @@
 # situ: the two commands a newcomer needs are `make run` and `make test`.
 PYTHON_FOR_VENV ?= /usr/bin/python3
+# make -C situ run > out.jsonl: no "Entering directory" lines on standard output
+MAKEFLAGS += --no-print-directory
 VENV := .venv
 BIN := $(VENV)/bin
 SCENARIO ?= fixtures/default.jsonl

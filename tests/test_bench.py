@@ -8,7 +8,9 @@ import sys
 
 import pytest
 
-from situ.bench import bench, summary
+import re
+
+from situ.bench import TARGETS, bench, summary
 
 FIGURES = {"vehicles", "frames", "median_ms", "p95_ms", "fps", "stages_ms", "ground_atoms", "ground_rules",
            "peak_rss_mb", "reasoner_ms", "host_ms", "baseline_median_ms", "speedup_vs_baseline", "cli_median_ms"}
@@ -29,6 +31,48 @@ def test_bench_reports_every_figure_for_each_size():
     for line in ("time per frame at 200 vs 20 vehicles", "20 vehicles:", "host share", "200 vehicles:",
                  "with no host work at all"):
         assert line in text
+    assert_every_target_is_judged(text, 4)
+
+
+def assert_every_target_is_judged(text: str, count: int) -> list[str]:
+    """Beside each target of the summary: "met" or "not met"; the verdicts in order."""
+    targets = re.findall(r"target [<>]=[^:;)]*: (met|not met)[;)]", text)
+    assert len(targets) == text.count("target ") == count, text
+    assert re.search(rf"^targets: {targets.count('met')} of {count} met$", text, flags=re.M), text
+    return targets
+
+
+def row(vehicles, median_ms, reasoner_ms, host_ms):
+    return {"vehicles": vehicles, "median_ms": median_ms, "reasoner_ms": reasoner_ms, "host_ms": host_ms,
+            "fps": 1000 / median_ms}
+
+
+def test_summary_says_met_beside_each_met_target():
+    text = summary([row(20, 2.0, 1.5, 0.4), row(200, 20.0, 15.0, 3.0)])   # 500 and 50 frames/s, 20%, 10x
+    assert assert_every_target_is_judged(text, 4) == ["met"] * 4
+    assert "10.0x (target <= 12x: met)" in text
+    assert "500 frames/s (target >= 300: met)" in text
+    assert "host share 20% of a frame (target <= 30%: met;" in text
+    assert "200 vehicles: 50 frames/s (target >= 30: met)" in text
+
+
+def test_summary_says_not_met_beside_each_missed_target():
+    text = summary([row(20, 20.0, 10.0, 8.0), row(200, 400.0, 300.0, 50.0)])   # 50 and 2.5 frames/s, 40%, 20x
+    assert assert_every_target_is_judged(text, 4) == ["not met"] * 4
+    assert "20.0x (target <= 12x: not met)" in text
+    assert "50 frames/s (target >= 300: not met)" in text
+    assert "host share 40% of a frame (target <= 30%: not met;" in text
+    assert "targets: 0 of 4 met" in text
+
+
+def test_a_figure_just_short_of_its_target_is_not_rounded_onto_it():
+    text = summary([row(20, 1000 / 299.6, 1.0, 0.3)])          # 299.6 frames/s would print as "300"
+    assert "299.6 frames/s (target >= 300: not met)" in text
+    assert set(TARGETS) >= {"ratio_200_vs_20", "fps_20", "host_share_20", "fps_200", "soak_growth"}
+
+
+def test_summary_without_the_target_sizes_says_so():
+    assert "the targets are for 20 and 200 vehicles" in summary([row(50, 5.0, 4.0, 1.0)])
 
 
 def test_bench_command_writes_json(tmp_path):

@@ -2,11 +2,15 @@
 
 import copy
 import json
+import os
+import shutil
 import subprocess
 import sys
 
+import pytest
+
 from situ import Assessor, Config, assess_records
-from conftest import FIXTURES
+from conftest import FIXTURES, ROOT
 
 
 def run(records, **kw):
@@ -90,3 +94,102 @@ def test_budget_carries_the_previous_assessment(handmade_records):
     assessor.config = Config()
     fresh = assessor.feed(handmade_records[3])
     assert not fresh.stale and fresh.frame == 2
+
+
+# --- a knowledge base that does not load: clingo's message, first and alone (issue 19) -----------
+
+@pytest.fixture
+def broken_kb(tmp_path):
+    """A copy of kb/ whose lane_change.lp has a syntax error in its first `projected` rule."""
+    kb = tmp_path / "kb"
+    shutil.copytree(ROOT / "kb", kb, ignore=shutil.ignore_patterns("tests", "__pycache__"))
+    rules = kb / "tasks" / "lane_change.lp"
+    lines = rules.read_text().splitlines(keepends=True)
+    number = next(i for i, line in enumerate(lines) if line.startswith("projected(")) + 1
+    lines[number - 1] = lines[number - 1].replace(":-", ":- foo(", 1)
+    rules.write_text("".join(lines))
+    return kb, f"{rules}:{number}:"
+
+
+def situ(*args, kb=None, cwd=None):
+    env = dict(os.environ)
+    if kb is not None:
+        env["SITU_KB"] = str(kb)
+    return subprocess.run([sys.executable, "-m", "situ.cli", *map(str, args)], capture_output=True, text=True,
+                          env=env, cwd=cwd)
+
+
+@pytest.mark.parametrize("recycle", ["1000", "0"])   # the child process (default) and in-process
+def test_a_kb_syntax_error_is_clingo_s_message_alone(broken_kb, recycle):
+    kb, where = broken_kb
+    out = situ("run", FIXTURES / "handmade_takeover.jsonl", "--recycle-every", recycle, kb=kb)
+    assert out.returncode == 2
+    assert out.stdout == ""
+    lines = out.stderr.splitlines()
+    assert lines == [lines[0]], out.stderr                        # one line: nothing before, nothing after
+    assert lines[0].startswith(where) and ": error: syntax error" in lines[0]
+
+
+def test_a_kb_error_in_facts_and_bench_is_clingo_s_message(broken_kb):
+    kb, where = broken_kb
+    for args in (("facts", FIXTURES / "handmade_takeover.jsonl", "--frame", "1"),
+                 ("bench", "--vehicles", "20", "--frames", "6", "--no-cli", "--no-baseline")):
+        out = situ(*args, kb=kb)
+        assert out.returncode == 2, out.stderr
+        assert out.stderr.startswith(where) and "Traceback" not in out.stderr, out.stderr
+
+
+def test_unsafe_variables_and_a_missing_kb(tmp_path, broken_kb):
+    kb, _ = broken_kb
+    shutil.copy(ROOT / "kb" / "tasks" / "lane_change.lp", kb / "tasks" / "lane_change.lp")
+    with open(kb / "tasks" / "awareness.lp", "a") as f:
+        f.write("\nbroken(X) :- now(Y).\n")
+    out = situ("run", FIXTURES / "handmade_takeover.jsonl", kb=kb)
+    assert out.returncode == 2
+    assert out.stderr.startswith(f"{kb / 'tasks' / 'awareness.lp'}:") and "unsafe variables" in out.stderr
+    assert "Traceback" not in out.stderr
+    missing = situ("run", FIXTURES / "handmade_takeover.jsonl", kb=tmp_path / "nowhere")
+    assert missing.returncode == 2 and "main.lp" in missing.stderr and "Traceback" not in missing.stderr
+
+
+def test_the_isolated_assessor_reports_a_kb_error_as_kb_error(broken_kb, monkeypatch, handmade_records):
+    from situ.isolated import IsolatedAssessor, KBError
+
+    kb, where = broken_kb
+    monkeypatch.setenv("SITU_KB", str(kb))
+    with IsolatedAssessor(recycle_every=10) as assessor:
+        with pytest.raises(KBError) as info:
+            assessor.feed(handmade_records[0])
+    assert info.value.messages[0].startswith(where)
+
+
+def test_a_dead_assessor_process_is_reported_not_a_broken_pipe(handmade_records):
+    from situ.isolated import AssessorDied, IsolatedAssessor
+
+    with IsolatedAssessor(recycle_every=10) as assessor:
+        assessor.feed(handmade_records[0])
+        assessor.feed(handmade_records[1])
+        assessor._process.kill()
+        assessor._process.join()
+        with pytest.raises(AssessorDied, match="ended unexpectedly"):
+            assessor.feed(handmade_records[2])
+
+
+# --- missing files: a message and a nonzero exit, never a traceback (issue 19) -------------------
+
+@pytest.mark.parametrize("args", [
+    ("run", "{missing}"),
+    ("facts", "{missing}", "--frame", "3"),
+    ("report", "{missing}", "--out", "{tmp}/r.html"),
+    ("report", "{assessed}", "--input", "{missing}", "--out", "{tmp}/r.html"),
+    ("run", "{tmp}"),
+])
+def test_missing_files_are_named(tmp_path, args):
+    assessed = tmp_path / "assessed.jsonl"
+    assessed.write_text('{"frame": 0, "t": 0.0, "world": {}, "driver": {}, "awareness": {}}\n')
+    filled = [a.format(missing=tmp_path / "nope.jsonl", tmp=tmp_path, assessed=assessed) for a in args]
+    out = situ(*filled)
+    assert out.returncode == 2, out.stderr
+    assert out.stderr.startswith(f"situ {args[0]}")
+    assert "Traceback" not in out.stderr
+    assert ("nope.jsonl" in out.stderr) or ("is a directory" in out.stderr)

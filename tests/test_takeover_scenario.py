@@ -79,7 +79,8 @@ def test_driver_who_never_looked_left_gets_the_left_lane_vehicles(handmade_asses
     assert divergences[0]["kind"] == "unperceived_vehicle"
     assert a["awareness"]["attention_target"] in left
     # believing the unchecked left lane empty is a divergence too, ranked below the vehicles missed there
-    assert {"kind": "impossible_lane_change", "element": "change_lane(-3,-2,empty(-2))", "priority": 58} in divergences
+    assert {(d["kind"], d["element"], d["priority"]) for d in divergences} >= {
+        ("impossible_lane_change", "change_lane(-3,-2,empty(-2))", 58)}
 
 
 def test_driver_who_looked_at_everything_has_no_unperceived_vehicle(handmade_records):
@@ -96,7 +97,9 @@ def test_driver_who_looked_at_everything_has_no_unperceived_vehicle(handmade_rec
         kinds = {d["kind"] for d in a["awareness"]["divergences"]}
         assert not kinds & {"unperceived_vehicle", "forgotten_vehicle", "wrong_lane", "phantom_gap",
                             "impossible_lane_change", "missed_lane_change"}, a["frame"]
-        assert a["awareness"]["l1"] == 1.0 and a["awareness"]["l3"] == 1.0
+        # full perception and projection; L3 is null ("no task") outside the lane-change task
+        assert a["awareness"]["l1"] == 1.0 and a["awareness"]["l3"] in (1.0, None)
+    assert any(a["awareness"]["l3"] == 1.0 for a in out) and any(a["awareness"]["l3"] is None for a in out)
 
 
 def test_replay_is_byte_identical(tmp_path):

@@ -296,24 +296,70 @@ def _line(r: dict) -> str:
     return text
 
 
+#: The targets the summary checks (issue 8): figure -> (comparison, bound).
+TARGETS = {
+    "ratio_200_vs_20": ("<=", 12.0),     # time per frame at 200 vehicles / at 20 vehicles
+    "fps_20": (">=", 300.0),             # frames per second at 20 vehicles
+    "host_share_20": ("<=", 30.0),       # % of a frame outside clingo's work on the frame's program
+    "fps_200": (">=", 30.0),             # frames per second at 200 vehicles
+    "soak_growth": ("<=", 10.0),         # % RSS growth from 1,000 frames to the end of a soak
+}
+
+
+def met(name: str, value: float) -> bool:
+    """Whether `value` meets the target TARGETS[name]."""
+    op, bound = TARGETS[name]
+    return value <= bound if op == "<=" else value >= bound
+
+
+def target_text(name: str, value: float, unit: str = "") -> str:
+    """"target <= 12x: met" or "target >= 300: not met"."""
+    op, bound = TARGETS[name]
+    return f"target {op} {bound:g}{unit}: {'met' if met(name, value) else 'not met'}"
+
+
+def shown(name: str, value: float, decimals: int = 0) -> str:
+    """`value` with `decimals` decimals, or more when rounding would put it on the other side of its
+    target (299.6 frames/s is not "300 frames/s ... not met" but "299.6")."""
+    while decimals < 3 and met(name, round(value, decimals)) != met(name, value):
+        decimals += 1
+    return f"{value:.{decimals}f}"
+
+
 def summary(results: list[dict]) -> str:
+    """The figures against their targets, each target followed by "met" or "not met", and a last
+    line counting the targets met."""
     by = {r["vehicles"]: r for r in results}
-    lines = []
+    lines, verdicts = [], []
+
+    def target(name: str, value: float, unit: str = "") -> str:
+        verdicts.append(met(name, value))
+        return target_text(name, value, unit)
+
     if 20 in by and 200 in by:
         ratio = by[200]["median_ms"] / by[20]["median_ms"]
-        lines.append(f"time per frame at 200 vs 20 vehicles: {ratio:.1f}x (target <= 12x)")
+        lines.append(f"time per frame at 200 vs 20 vehicles: {shown('ratio_200_vs_20', ratio, 1)}x "
+                     f"({target('ratio_200_vs_20', ratio, 'x')})")
     if 20 in by:
         r = by[20]
         strict = 1 - r["reasoner_ms"] / r["median_ms"]
-        lines.append(f"20 vehicles: {r['fps']:.0f} frames/s (target >= 300); host share "
-                     f"{100 * r['host_ms'] / r['median_ms']:.0f}% of a frame (target <= 30%; everything but clingo's "
-                     f"loading, grounding, solving and freeing of the frame's program; "
-                     f"{100 * strict:.0f}% counting all but grounding and solving)")
+        share = 100 * r["host_ms"] / r["median_ms"]
+        lines.append(f"20 vehicles: {shown('fps_20', r['fps'])} frames/s ({target('fps_20', r['fps'])}); "
+                     f"host share {shown('host_share_20', share)}% of a frame "
+                     f"({target('host_share_20', share, '%')}; everything but clingo's loading, grounding, "
+                     f"solving and freeing of the frame's program; {100 * strict:.0f}% counting all but "
+                     f"grounding and solving)")
     if 200 in by:
-        lines.append(f"200 vehicles: {by[200]['fps']:.0f} frames/s (target >= 30)")
+        fps = by[200]["fps"]
+        lines.append(f"200 vehicles: {shown('fps_200', fps)} frames/s ({target('fps_200', fps)})")
     for n in (20, 200):
         if n in by:
             lines.append(f"{n} vehicles: grounding and solving alone take {by[n]['reasoner_ms']:.1f} ms: at most "
                          f"{1000 / by[n]['reasoner_ms']:.0f} frames/s with no host work at all "
                          f"(see benchmarks/grounding_floor.py)")
+    if verdicts:
+        lines.append(f"targets: {sum(verdicts)} of {len(verdicts)} met")
+    else:
+        lines.append("no targets for these vehicle counts: the targets are for 20 and 200 vehicles "
+                     "(situ bench --vehicles 20 200)")
     return "\n".join(lines)

@@ -7,7 +7,7 @@ import importlib
 import sys
 
 # Each name is a module situ.commands.<name> with register(subparsers).
-COMMANDS = ["run", "facts", "bench", "simulate", "ros", "batch", "report"]
+COMMANDS = ["run", "facts", "explain", "bench", "simulate", "ros", "batch", "report", "sagat"]
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -28,12 +28,20 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from .isolated import KBError
+
     args = build_parser().parse_args(argv)
     try:
         return int(args.func(args) or 0)
     except BrokenPipeError:  # e.g. `situ run ... | head`
         sys.stderr.close()
         return 0
+    except KBError as err:   # the knowledge base does not load: clingo's messages, nothing else
+        print(str(err), file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("situ: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

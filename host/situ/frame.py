@@ -1,8 +1,13 @@
-"""Frames of scene data (paper Table 1, CONTRACT.md input), validated.
+"""Frames of scene data (paper Table 1, docs/FORMATS.md input), validated.
 
-A source yields records (dicts shaped like the JSON lines of CONTRACT.md);
+A source yields records (dicts shaped like the JSON lines of docs/FORMATS.md);
 `parse_road` and `parse_frame` turn them into typed, checked objects. Every
 problem raises FrameError naming the source, the frame and the field.
+
+Every number must also lie in the range of LIMITS: the knowledge base computes
+in 32-bit integers of cm, cm/s, cm/s² and ms (DESIGN.md §3.7), and a value
+outside these ranges would overflow there (or in the host's conversion to clingo
+symbols) instead of being reported as bad input.
 """
 
 from __future__ import annotations
@@ -14,6 +19,54 @@ from typing import Any
 DEFAULT_EGO_DIMENSION = (4.8, 1.9, 1.5)
 
 
+@dataclass(frozen=True, slots=True)
+class Limit:
+    """The supported range of one kind of number: low <= value <= high (low < value when low_open)."""
+    low: float
+    high: float
+    unit: str
+    low_open: bool = False
+
+    def __contains__(self, value: float) -> bool:
+        return (self.low < value if self.low_open else self.low <= value) and value <= self.high
+
+    def text(self) -> str:
+        unit = f" {self.unit}" if self.unit else ""
+        return f"{'(' if self.low_open else '['}{_number_text(self.low)}, {_number_text(self.high)}]{unit}"
+
+
+#: The supported range of every number of the input, by kind (documented in docs/FORMATS.md).
+#: Why these bounds: the KB works in cm, cm/s, cm/s² and ms with 32-bit integers (|n| < 2^31,
+#: about 2.1e9): 1,000,000 m is 1e8 cm, leaving room for the sums and differences of stations and
+#: the projections it adds; speed x the 3000 ms horizon at 150 m/s is 15000 x 3000 = 4.5e7 before
+#: the division; 150 m/s squared in cm/s is 2.25e8; 1,000,000 s is 1e9 ms. A test assesses a frame
+#: with every number at its limit (tests/test_validation.py::test_the_kb_computes_at_the_limits).
+LIMITS: dict[str, Limit] = {
+    "position": Limit(-1_000_000, 1_000_000, "m"),      # x, y, z of positions, lane-end stations, gaze origin
+    "velocity": Limit(-150, 150, "m/s"),                # each component of velocities
+    "acceleration": Limit(-100, 100, "m/s^2"),          # ego.acceleration, each component of acceleration
+    "dimension": Limit(0.1, 100, "m"),                  # length, width, height (10 cm: nothing on a road is smaller)
+    "t": Limit(0, 1_000_000, "s"),
+    "time_until_odd_boundary": Limit(-1_000_000, 1_000_000, "s"),
+    "fixation_time": Limit(0, 1_000_000, "ms"),
+    "fixation_probability": Limit(0, 1, ""),
+    "speed_limit": Limit(0, 1000, "km/h"),
+    "criticality_level": Limit(0, 100, ""),
+    "lane": Limit(-100, 100, ""),                        # OpenDRIVE lane ids (0 is never a lane)
+    "gaze_direction": Limit(-1_000_000, 1_000_000, ""),  # any non-zero vector; only its direction counts
+}
+
+
+def _number_text(value: float) -> str:
+    """A number as a person writes it: 150, 1000000, 0.5, 1e+30 (a huge integer: its first digits)."""
+    if isinstance(value, float) and value.is_integer() and abs(value) < 1e16:
+        return str(int(value))
+    if isinstance(value, float):
+        return repr(value)
+    digits = str(value)
+    return digits if len(digits) <= 24 else f"{digits[:12]}... (an integer of {len(digits.lstrip('-'))} digits)"
+
+
 class FrameError(ValueError):
     """A record that does not follow the input format."""
 
@@ -23,7 +76,8 @@ class FrameError(ValueError):
         self.field = field
         self.problem = problem
         where = f"frame {frame}" if frame is not None else "road"
-        super().__init__(f"{source}: {where}: field '{field}': {problem}")
+        what = f"field '{field}': " if field else ""     # "": the line or record as a whole
+        super().__init__(f"{source}: {where}: {what}{problem}")
 
     def __reduce__(self):   # picklable, for the isolated assessor's child process
         return (FrameError, (self.source, self.frame, self.field, self.problem))
@@ -119,28 +173,27 @@ class _Checker:
             self.fail(_join(field, extra[0]), "unknown field")
         return value
 
-    def number(self, value: Any, field: str, *, min_value: float | None = None,
-               max_value: float | None = None, positive: bool = False) -> float:
+    def number(self, value: Any, field: str, *, limit: str | None = None) -> float:
+        """A finite number; with `limit`, also inside LIMITS[limit]."""
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             self.fail(field, f"expected a number, got {_kind(value)}")
+        if isinstance(value, int) and abs(value) > 2 ** 53:   # float() would round it (or overflow)
+            self.fail(field, f"{_number_text(value)} is outside the supported range "
+                             f"{LIMITS[limit].text() if limit else '[-2^53, 2^53]'}")
         if not math.isfinite(value):
             self.fail(field, f"expected a finite number, got {value}")
-        if positive and value <= 0:
-            self.fail(field, f"must be positive, got {value}")
-        if min_value is not None and value < min_value:
-            self.fail(field, f"must be at least {min_value}, got {value}")
-        if max_value is not None and value > max_value:
-            self.fail(field, f"must be at most {max_value}, got {value}")
+        if limit is not None and value not in LIMITS[limit]:
+            self.fail(field, f"{_number_text(value)} is outside the supported range {LIMITS[limit].text()}")
         return float(value)
 
-    def integer(self, value: Any, field: str) -> int:
-        number = self.number(value, field)
+    def integer(self, value: Any, field: str, *, limit: str | None = None) -> int:
+        number = self.number(value, field, limit=limit)
         if number != int(number):
             self.fail(field, f"expected an integer, got {value}")
         return int(number)
 
     def lane(self, value: Any, field: str, lanes: frozenset[int] | None) -> int:
-        lane = self.integer(value, field)
+        lane = self.integer(value, field, limit="lane")
         if lane == 0:
             self.fail(field, "0 is the reference line, not a lane")
         if lanes is not None and lane not in lanes:
@@ -161,10 +214,10 @@ class _Checker:
             self.fail(field, "must not contain NUL characters")
         return value
 
-    def vector(self, value: Any, field: str, *, positive: bool = False) -> tuple[float, float, float]:
+    def vector(self, value: Any, field: str, *, limit: str | None = None) -> tuple[float, float, float]:
         if not isinstance(value, (list, tuple)) or len(value) != 3:
             self.fail(field, f"expected a list of 3 numbers, got {_kind(value)}")
-        return tuple(self.number(v, f"{field}[{i}]", positive=positive) for i, v in enumerate(value))
+        return tuple(self.number(v, f"{field}[{i}]", limit=limit) for i, v in enumerate(value))
 
 
 def _join(field: str, key: str) -> str:
@@ -193,9 +246,38 @@ def is_road_record(record: Any) -> bool:
     return isinstance(record, dict) and "road" in record
 
 
+def is_assessment_record(record: Any) -> bool:
+    """An output line (`situ run`'s assessment of a frame), not an input record."""
+    return isinstance(record, dict) and "frame" in record and "awareness" in record
+
+
+def is_frame_record(record: Any) -> bool:
+    """An input frame (it has the ego car and the automation), valid or not."""
+    return isinstance(record, dict) and "ego" in record and "automation" in record
+
+
+class UnreadableRecord(dict):
+    """Stands in a stream of records for a line that could not be read (not JSON, not an object).
+
+    Fed to an Assessor, it takes the frame number that line would have had and raises its FrameError,
+    so a run that skips bad frames numbers the frames after it as the input does."""
+
+    __slots__ = ("error",)
+
+    def __init__(self, error: FrameError):
+        super().__init__()
+        self.error = error
+
+    def __reduce__(self):   # picklable, for the isolated assessor's child process
+        return (UnreadableRecord, (self.error,))
+
+
 def parse_road(record: dict, *, source: str = "<input>") -> Road:
     check = _Checker(source, None)
     check.obj(record, "", {"road"})
+    if isinstance(record["road"], dict) and "map" in record["road"]:
+        check.fail("road.map", "input in map coordinates is not supported yet: give road-aligned "
+                               "positions and the lanes (docs/FORMATS.md)")
     road = check.obj(record["road"], "road", set(), {"lanes", "lane_ends"})
     lanes = None
     if "lanes" in road:
@@ -214,7 +296,7 @@ def parse_road(record: dict, *, source: str = "<input>") -> Road:
         field = f"road.lane_ends[{i}]"
         check.obj(end, field, {"lane", "x"})
         ends.append(LaneEnd(check.lane(end["lane"], f"{field}.lane", known),
-                            check.number(end["x"], f"{field}.x")))
+                            check.number(end["x"], f"{field}.x", limit="position")))
     return Road(lanes=lanes, lane_ends=tuple(ends))
 
 
@@ -232,11 +314,17 @@ FRAME_OPTIONAL = {"audio_signal", "gaze"}
 def parse_frame(record: dict, *, source: str = "<input>", index: int = 0,
                 road: Road | None = None, previous_t: float | None = None) -> Frame:
     """Validate one frame record and return it typed. Raises FrameError."""
+    if isinstance(record, UnreadableRecord):
+        err = record.error
+        raise FrameError(err.source, index, err.field, err.problem)
     check = _Checker(source, index)
+    if is_assessment_record(record) and not is_frame_record(record):
+        check.fail("", "this line is an assessment (the output of `situ run` or `situ simulate`), "
+                       "not an input frame")
     check.obj(record, "", FRAME_FIELDS, FRAME_OPTIONAL)
     lanes = frozenset(road.lanes) if road is not None and road.lanes is not None else None
 
-    t = check.number(record["t"], "t")
+    t = check.number(record["t"], "t", limit="t")
     if previous_t is not None and t <= previous_t:
         check.fail("t", f"timestamps must increase: {t} after {previous_t}")
 
@@ -244,23 +332,26 @@ def parse_frame(record: dict, *, source: str = "<input>", index: int = 0,
     ego = Ego(
         id=check.string(e["ID"], "ego.ID"),
         type=check.string(e["type"], "ego.type"),
-        position=check.vector(e["position"], "ego.position"),
+        position=check.vector(e["position"], "ego.position", limit="position"),
         orientation=check.vector(e["orientation"], "ego.orientation"),
-        velocities=check.vector(e["velocities"], "ego.velocities"),
+        velocities=check.vector(e["velocities"], "ego.velocities", limit="velocity"),
         indicator_left=check.boolean(e["indicator_left"], "ego.indicator_left"),
         indicator_right=check.boolean(e["indicator_right"], "ego.indicator_right"),
-        acceleration=check.number(e["acceleration"], "ego.acceleration"),
-        current_speed_limit=check.number(e["current_speed_limit"], "ego.current_speed_limit", min_value=0),
+        acceleration=check.number(e["acceleration"], "ego.acceleration", limit="acceleration"),
+        current_speed_limit=check.number(e["current_speed_limit"], "ego.current_speed_limit",
+                                          limit="speed_limit"),
         current_lane=check.lane(e["current_lane"], "ego.current_lane", lanes),
-        dimension=(check.vector(e["dimension"], "ego.dimension", positive=True)
+        dimension=(check.vector(e["dimension"], "ego.dimension", limit="dimension")
                    if "dimension" in e else DEFAULT_EGO_DIMENSION),
     )
 
     a = check.obj(record["automation"], "automation", AUTOMATION_FIELDS)
     automation = Automation(
         takeover_request=check.boolean(a["takeover_request"], "automation.takeover_request"),
-        time_until_odd_boundary=check.number(a["time_until_odd_boundary"], "automation.time_until_odd_boundary"),
-        criticality_level=check.integer(a["criticality_level"], "automation.criticality_level"),
+        time_until_odd_boundary=check.number(a["time_until_odd_boundary"], "automation.time_until_odd_boundary",
+                                             limit="time_until_odd_boundary"),
+        criticality_level=check.integer(a["criticality_level"], "automation.criticality_level",
+                                        limit="criticality_level"),
         takeover_reason=_reason(check, a["takeover_reason"]),
         ego_automation_state=check.boolean(a["ego_automation_state"], "automation.ego_automation_state"),
     )
@@ -282,17 +373,17 @@ def parse_frame(record: dict, *, source: str = "<input>", index: int = 0,
         probability = v.get("fixation_probability")
         duration = v.get("fixation_time")
         if probability is not None:
-            probability = check.number(probability, f"{field}.fixation_probability", min_value=0.0, max_value=1.0)
+            probability = check.number(probability, f"{field}.fixation_probability", limit="fixation_probability")
         if duration is not None:
-            duration = check.number(duration, f"{field}.fixation_time", min_value=0.0)
+            duration = check.number(duration, f"{field}.fixation_time", limit="fixation_time")
         vehicles.append(Vehicle(
             id=vid,
             type=check.string(v["type"], f"{field}.type"),
-            position=check.vector(v["position"], f"{field}.position"),
+            position=check.vector(v["position"], f"{field}.position", limit="position"),
             orientation=check.vector(v["orientation"], f"{field}.orientation"),
-            velocities=check.vector(v["velocities"], f"{field}.velocities"),
-            acceleration=check.vector(v["acceleration"], f"{field}.acceleration"),
-            dimension=check.vector(v["dimension"], f"{field}.dimension", positive=True),
+            velocities=check.vector(v["velocities"], f"{field}.velocities", limit="velocity"),
+            acceleration=check.vector(v["acceleration"], f"{field}.acceleration", limit="acceleration"),
+            dimension=check.vector(v["dimension"], f"{field}.dimension", limit="dimension"),
             lane=check.lane(v["lane"], f"{field}.lane", lanes),
             fixation_probability=probability,
             fixation_time=duration,
@@ -304,10 +395,10 @@ def parse_frame(record: dict, *, source: str = "<input>", index: int = 0,
     gaze = None
     if record.get("gaze") is not None:
         g = check.obj(record["gaze"], "gaze", {"origin", "direction"})
-        direction = check.vector(g["direction"], "gaze.direction")
+        direction = check.vector(g["direction"], "gaze.direction", limit="gaze_direction")
         if not any(direction):
             check.fail("gaze.direction", "must not be the zero vector")
-        gaze = Gaze(origin=check.vector(g["origin"], "gaze.origin"), direction=direction)
+        gaze = Gaze(origin=check.vector(g["origin"], "gaze.origin", limit="position"), direction=direction)
 
     return Frame(index=index, t=t, ego=ego, automation=automation, vehicles=tuple(vehicles),
                  audio_signal=audio, gaze=gaze)

@@ -10,6 +10,10 @@ calling process: a child process assesses the frames, and every
 at 200 vehicles), its state (the carried fluents, the Kalman memory, the
 perception's dwell times; plain data, see Assessor.snapshot) is handed to a
 fresh child and the old one exits, taking its symbols with it.
+
+A child that cannot start (the KB does not load: check_kb's KBError, with
+clingo's messages) or that dies reports it to the parent as an exception, never
+as a traceback of the child or a broken pipe.
 """
 
 from __future__ import annotations
@@ -17,9 +21,63 @@ from __future__ import annotations
 import multiprocessing as mp
 import os
 import traceback
+from pathlib import Path
 
 from .config import Config
 from .frame import FrameError
+
+
+class KBError(RuntimeError):
+    """The knowledge base does not load: clingo's messages (``FILE:LINE:COL-COL: error: ...``)."""
+
+    def __init__(self, messages: list[str]):
+        self.messages = list(messages)
+        super().__init__("\n".join(self.messages))
+
+    def __reduce__(self):
+        return (KBError, (self.messages,))
+
+
+class AssessorDied(RuntimeError):
+    """The assessor's child process ended without answering (killed, out of memory, a crash)."""
+
+
+def check_kb(path: str | os.PathLike | None = None, clingo_args: tuple[str, ...] = ()) -> None:
+    """Parse and ground the KB (kb.main_file(), i.e. $SITU_KB or kb/, or `path`) once without facts,
+    as the reasoner does; raise KBError with clingo's messages when that fails (a syntax error, a
+    missing #include, unsafe variables). About 20 ms; the assessor's own loading prints clingo's
+    messages through clingo's default logger and raises a bare RuntimeError("syntax error")."""
+    import clingo
+    from clingo import ast
+    from clingodl import ClingoDLTheory
+
+    from .kb import main_file
+
+    messages: list[str] = []
+
+    def log(_code, message: str) -> None:
+        messages.append(_relative(message.rstrip()))
+
+    file = Path(path) if path is not None else main_file()
+    if not file.is_file():
+        raise KBError([f"{_relative(str(file))}: the knowledge base's main file is missing"
+                       + (" (SITU_KB is set)" if os.environ.get("SITU_KB") and path is None else "")])
+    theory = ClingoDLTheory()
+    ctl = clingo.Control(["--warn=none", *clingo_args], logger=log)
+    theory.register(ctl)
+    try:
+        with ast.ProgramBuilder(ctl) as builder:
+            ast.parse_files([str(file)], lambda stm: theory.rewrite_ast(stm, builder.add), logger=log)
+        ctl.ground([("base", [])])
+    except RuntimeError as err:
+        errors = [m for m in messages if ": error: " in m] or messages or [str(err)]
+        raise KBError(errors) from None
+
+
+def _relative(message: str) -> str:
+    """Paths under the working directory as relative paths (kb/tasks/x.lp:3:1-5: error: ...)."""
+    cwd = os.getcwd().rstrip(os.sep) + os.sep
+    return message.replace(cwd, "") if cwd != os.sep else message
 
 
 def resident_mb(pid: int | str = "self") -> float:
@@ -29,16 +87,29 @@ def resident_mb(pid: int | str = "self") -> float:
 
 
 def _serve(conn, config: Config, source: str, state) -> None:
-    from .pipeline import Assessor
+    try:
+        check_kb(clingo_args=tuple(config.clingo_args()))
+        from .pipeline import Assessor
 
-    assessor = Assessor(config=config, source=source)
-    if state is not None:
-        assessor.restore(state)
+        assessor = Assessor(config=config, source=source)
+        if state is not None:
+            assessor.restore(state)
+    except KBError as err:
+        failed = ("kb_error", err.messages)
+    except Exception:   # noqa: BLE001 - told to the parent, which raises it
+        failed = ("error", traceback.format_exc())
+    else:
+        failed = None
     while True:
         try:
             kind, payload = conn.recv()
-        except (EOFError, KeyboardInterrupt):   # the parent went away
+        except (EOFError, OSError, KeyboardInterrupt):   # the parent went away
             return
+        if failed is not None:      # the assessor could not start: say so to every request
+            if kind == "stop":
+                return
+            conn.send(failed)
+            continue
         if kind == "feed":
             try:
                 result = assessor.feed(payload)
@@ -81,10 +152,17 @@ class IsolatedAssessor:
         child.close()
 
     def _call(self, kind, payload=None):
-        self._conn.send((kind, payload))
-        status, value = self._conn.recv()
+        try:
+            self._conn.send((kind, payload))
+            status, value = self._conn.recv()
+        except (EOFError, OSError) as err:   # BrokenPipeError, ConnectionResetError: the child is gone
+            self._process.join(timeout=5)
+            code = self._process.exitcode
+            raise AssessorDied(f"the assessor process ended unexpectedly (exit code {code})") from err
         if status == "frame_error":
             raise value
+        if status == "kb_error":
+            raise KBError(value)
         if status == "error":
             raise RuntimeError(f"the assessor process failed:\n{value}")
         return value

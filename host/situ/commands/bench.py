@@ -21,15 +21,17 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..bench import bench, soak, summary
+    from ..bench import bench, soak, summary, target_text
+    from ..isolated import check_kb
 
+    check_kb()    # a KB that does not load: clingo's messages (KBError, see cli.main), not a traceback
     if args.soak:
         result = soak(args.soak, vehicles=args.vehicles[0] if len(args.vehicles) == 1 else 20, seed=args.seed,
                       report=lambda line: print(line, file=sys.stderr, flush=True))
-        first = result["rss_mb"].get(1000)
+        base = 1000 if 1000 in result["rss_mb"] else min(result["rss_mb"])   # shorter soaks: the first checkpoint
         print(f"soak: {result['frames']} frames in {result['seconds']:.0f} s; peak RSS at the end "
-              f"{result['rss_mb'][result['frames']]:.1f} MB vs {first:.1f} MB after 1,000 frames: "
-              f"{100 * result['growth']:+.1f}% (target within 10%)")
+              f"{result['rss_mb'][result['frames']]:.1f} MB vs {result['rss_mb'][base]:.1f} MB after {base:,} frames: "
+              f"{100 * result['growth']:+.1f}% ({target_text('soak_growth', 100 * result['growth'], '%')})")
         if args.json:
             with open(args.json, "w", encoding="utf-8") as f:
                 json.dump(result, f, indent=2)

@@ -20,9 +20,24 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from ..config import Config
+    from ..frame import FrameError
     from ..pipeline import Assessor
     from ..sources import read_records
+    from ..sources.bags import BagError
+    from .run import kb_problem, recording_problem
 
+    problem = recording_problem("situ facts", args.recording, (args.out,))
+    if problem:
+        print(problem, file=sys.stderr)
+        return 2
+    messages = kb_problem(Config())
+    if messages:                  # clingo's own words, first and alone
+        print("\n".join(messages), file=sys.stderr)
+        return 2
+    if args.frame < 0:
+        print(f"situ facts: --frame {args.frame}: frames are numbered from 0", file=sys.stderr)
+        return 2
     captured = []
     assessor = Assessor(source=args.recording)
     solve = assessor.reasoner.solve
@@ -32,17 +47,29 @@ def run(args) -> int:
         return solve(facts, budget)
 
     assessor.reasoner.solve = capture
-    for record in read_records(args.recording):
-        result = assessor.feed(record)
-        if result is not None and result.frame == args.frame:
-            break
-    else:
-        print(f"situ: {args.recording} has no frame {args.frame}", file=sys.stderr)
+    try:
+        for record in read_records(args.recording):
+            result = assessor.feed(record)
+            if result is not None and result.frame == args.frame:
+                break
+        else:
+            print(f"situ facts: {args.recording} has no frame {args.frame} "
+                  f"(it has {assessor.frames_seen}, numbered from 0)", file=sys.stderr)
+            return 1
+    except FrameError as err:
+        print(f"situ facts: bad input: {err}", file=sys.stderr)
         return 1
+    except (OSError, BagError) as err:
+        print(f"situ facts: {err}", file=sys.stderr)
+        return 2
     text = f"% facts of frame {args.frame} of {args.recording} (situ facts)\n" + "".join(f"{s}.\n" for s in captured)
     if args.out:
-        with open(args.out, "w", encoding="utf-8") as f:
-            f.write(text)
+        try:
+            with open(args.out, "w", encoding="utf-8") as f:
+                f.write(text)
+        except OSError as err:
+            print(f"situ facts: cannot write {args.out}: {err.strerror}", file=sys.stderr)
+            return 2
     else:
         sys.stdout.write(text)
     return 0

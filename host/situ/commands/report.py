@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 
 def register(subparsers) -> None:
@@ -26,14 +27,56 @@ def register(subparsers) -> None:
     p.set_defaults(func=run)
 
 
+def results_problem(results: str) -> str | None:
+    """Why RESULTS is not something to report on (missing, an input recording, a directory of
+    recordings), or None."""
+    from situ.sources import RECORDING, file_kind, recording_not_assessments
+
+    path = Path(results)
+    if not path.exists():
+        return f"situ report: {results}: no such file or directory"
+    if path.is_dir():
+        if (path / "summary.parquet").exists() or (path / "summary.csv").exists():
+            return None
+        if (path / "metadata.yaml").exists():
+            return (f"situ report: {results} is a ROS 2 bag (an input recording), not assessments; "
+                    f"assess it first: `situ run {results} --out assessed.jsonl`")
+        if any(file_kind(f) == RECORDING for f in sorted(path.iterdir())[:50] if f.is_file()):
+            return (f"situ report: {results} holds input recordings, not a `situ batch` output; assess them "
+                    f"first: `situ batch {results} --out results/`, then `situ report results/`")
+        return None
+    if path.suffix.lower() in (".bag", ".mcap", ".db3"):
+        return (f"situ report: {results} is a bag; `situ report` reads assessments as JSON lines "
+                f"(`situ run RECORDING --out assessed.jsonl`) or a `situ batch` output directory")
+    if file_kind(path) == RECORDING:
+        return recording_not_assessments("situ report", results)
+    return None
+
+
 def run(args: argparse.Namespace) -> int:
+    problem = results_problem(args.results)
+    if problem:
+        print(problem, file=sys.stderr)
+        return 2
     from situ import report
 
     records = None
     if args.input:
-        from situ.batch import read_records
+        from situ.frame import FrameError
+        from situ.sources import ASSESSMENTS, assessments_not_recording, file_kind, read_records
+        from situ.sources.bags import BagError
 
-        records = list(read_records(args.input))
+        if not Path(args.input).exists():
+            print(f"situ report: --input {args.input}: no such file or directory", file=sys.stderr)
+            return 2
+        if file_kind(args.input) == ASSESSMENTS:
+            print(assessments_not_recording("situ report --input", args.input), file=sys.stderr)
+            return 2
+        try:
+            records = list(read_records(args.input))
+        except (FrameError, BagError, OSError) as err:
+            print(f"situ report: --input {args.input}: {err}", file=sys.stderr)
+            return 2
     try:
         path = report.write_report(args.results, args.out, records=records, max_drives=args.max_drives,
                                    title=args.title)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 from ..config import Config
 from ..frame import FrameError
@@ -10,10 +11,13 @@ from ..frame import FrameError
 
 def register(sub) -> None:
     p = sub.add_parser("run", help="assess a recording (JSON lines or a ROS bag), one JSON object per frame")
-    p.add_argument("recording", help="a JSON-lines scenario (CONTRACT.md), a ROS 1 .bag, a ROS 2 bag directory or .mcap")
-    p.add_argument("--out", help="write the assessments to this file instead of standard output")
+    p.add_argument("recording", help="an input recording: a JSON-lines scenario (docs/FORMATS.md), a ROS 1 .bag, "
+                                      "a ROS 2 bag directory or .mcap")
+    p.add_argument("--out", help="write the assessments (for `situ report FILE`) to this file instead of standard output")
     p.add_argument("--skip-bad", action="store_true", help="skip bad frames (counted on stderr) instead of stopping")
     p.add_argument("--budget-ms", type=float, help="per-frame time budget; a late frame carries the previous assessment, marked stale")
+    p.add_argument("--lang", default="en", metavar="LANG",
+                   help="language of the divergences' messages (kb/messages/LANG.ini: en, de; default en)")
     p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
                    help="override a KB #const, e.g. -c fixation_threshold=70 (repeatable)")
     p.add_argument("--out-bag", help="also write the assessments as a ROS bag (.bag: ROS 1; a directory or .mcap: ROS 2)")
@@ -62,15 +66,64 @@ class _Tap:
         return record
 
 
-def run(args) -> int:
-    from ..pipeline import assess_records
-    from ..sinks import open_sinks
-    from ..sources import read_records
+def plural(n: int, word: str) -> str:
+    """1 frame, 2 frames."""
+    return f"{n} {word}" if n == 1 else f"{n} {word}s"
+
+
+def recording_problem(command: str, recording: str, outputs=()) -> str | None:
+    """Why `recording` cannot be read as an input recording (missing, a directory, a file of
+    assessments, one of the outputs), or None."""
+    from ..sources import ASSESSMENTS, assessments_not_recording, file_kind
+
+    path = Path(recording)
+    if not path.exists():
+        return f"{command}: {recording}: no such file or directory"
+    is_bag_dir = path.is_dir() and (path / "metadata.yaml").exists()
+    if path.is_dir() and not is_bag_dir:
+        return (f"{command}: {recording} is a directory; `{command}` reads one recording (JSON lines or a bag); "
+                f"`situ batch {recording} --out results/` assesses every recording in a directory")
+    for out in outputs:
+        if out and Path(out).resolve() == path.resolve():
+            return f"{command}: the output {out} is the recording itself; writing it would destroy the input"
+    if file_kind(path) == ASSESSMENTS:
+        return assessments_not_recording(command, recording)
+    return None
+
+
+def kb_problem(config: Config) -> list[str] | None:
+    """clingo's messages when the KB does not load (see isolated.check_kb), else None."""
+    from ..isolated import KBError, check_kb
 
     try:
-        config = Config(consts=parse_consts(args.const), budget_ms=args.budget_ms)
-    except ValueError as err:
+        check_kb(clingo_args=tuple(config.clingo_args()))
+    except KBError as err:
+        return err.messages
+    return None
+
+
+def run(args) -> int:
+    from ..isolated import AssessorDied, KBError
+    from ..pipeline import assess_records
+    from ..sinks import open_sinks
+    from ..sources import read_records, unreadable_as_records
+    from ..sources.bags import BagError
+
+    from ..messages import MessageError, Messages
+
+    try:
+        config = Config(consts=parse_consts(args.const), budget_ms=args.budget_ms, language=args.lang)
+        Messages(args.lang)
+    except (ValueError, MessageError) as err:
         print(f"situ: {err}", file=sys.stderr)
+        return 2
+    problem = recording_problem("situ run", args.recording, (args.out, args.out_bag, args.mcap))
+    if problem:
+        print(problem, file=sys.stderr)
+        return 2
+    messages = kb_problem(config)
+    if messages:                  # clingo's own words, first and alone
+        print("\n".join(messages), file=sys.stderr)
         return 2
     skipped = []
 
@@ -78,12 +131,18 @@ def run(args) -> int:
         skipped.append(err)
         print(f"situ: skipped bad frame: {err}", file=sys.stderr)
 
-    out = open(args.out, "w", encoding="utf-8") if args.out else sys.stdout
-    sinks = open_sinks(args)
+    try:
+        out = open(args.out, "w", encoding="utf-8") if args.out else sys.stdout
+    except OSError as err:
+        print(f"situ run: cannot write {args.out}: {err.strerror}", file=sys.stderr)
+        return 2
+    sinks = []
     frames = late = 0
     status = 0
-    tap = _Tap(read_records(args.recording), sinks)
     try:
+        sinks = open_sinks(args)
+        # an unreadable line stands in the stream for its frame: skipped, it keeps the numbering
+        tap = _Tap(unreadable_as_records(read_records(args.recording)), sinks)
         for assessment in assess_records(tap, source=args.recording, config=config,
                                          skip_bad=args.skip_bad, on_skip=on_skip,
                                          recycle_every=args.recycle_every or None,
@@ -96,19 +155,26 @@ def run(args) -> int:
             late += assessment.late
     except FrameError as err:
         print(f"situ: bad input: {err}", file=sys.stderr)
-        print(f"situ: stopped after {frames} assessed frames (use --skip-bad to skip bad frames)", file=sys.stderr)
+        print(f"situ: stopped after {plural(frames, 'assessed frame')} (use --skip-bad to skip bad frames)",
+              file=sys.stderr)
         status = 1
-    except FileNotFoundError as err:
-        print(f"situ: {err}", file=sys.stderr)
+    except KBError as err:        # the KB changed under a running assessment
+        print(str(err), file=sys.stderr)
+        return 2
+    except AssessorDied as err:
+        print(f"situ run: {err}", file=sys.stderr)
+        status = 1
+    except (FileNotFoundError, IsADirectoryError, BagError, FileExistsError) as err:
+        print(f"situ run: {err}", file=sys.stderr)
         status = 2
     finally:
         for sink in sinks:
             sink.close()
         if out is not sys.stdout:
             out.close()
-    summary = f"situ: {frames} frames assessed"
+    summary = f"situ: {plural(frames, 'frame')} assessed"
     if skipped:
-        summary += f", {len(skipped)} bad frames skipped"
+        summary += f", {plural(len(skipped), 'bad frame')} skipped"
     if late:
         summary += f", {late} late (stale)"
     print(summary, file=sys.stderr)

@@ -4,7 +4,7 @@ The scenario (fixtures/sumo/construction_site/) is simulated headless with libsu
 model (situ.sim.gaze_model) supplies the gaze and decides when the driver takes over and changes
 lanes. Each recorded frame goes through situ.pipeline.Assessor; the assessments are written as JSON
 lines to standard output (or --out), a summary per simulated second to standard error, and with
---record the input records themselves (CONTRACT.md JSON lines; replay them with `situ run`).
+--record the input records themselves (docs/FORMATS.md JSON lines; replay them with `situ run`).
 
 Regenerate the bundled scenario file with
 
@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 import sys
 import time
+from pathlib import Path
 
 DEFAULT_RATE = 10.0
 
@@ -35,8 +36,10 @@ def register(sub) -> None:
     p.add_argument("--rate", type=float, default=DEFAULT_RATE, metavar="HZ",
                    help=f"frames per second recorded and assessed (default: {DEFAULT_RATE:g}); a whole "
                         "number of simulation steps (20 Hz) apart")
-    p.add_argument("--record", metavar="FILE.jsonl", help="write the input records (CONTRACT.md) to FILE")
-    p.add_argument("--out", metavar="FILE", help="write the assessments to FILE instead of standard output")
+    p.add_argument("--record", metavar="FILE.jsonl",
+                   help="write the input records (a recording, for `situ run FILE`) to FILE")
+    p.add_argument("--out", metavar="FILE",
+                   help="write the assessments (for `situ report FILE`) to FILE instead of standard output")
     p.add_argument("--no-assess", action="store_true",
                    help="only simulate (and --record); do not run the pipeline")
     p.add_argument("--quiet", action="store_true", help="no per-second summary on standard error")
@@ -64,15 +67,25 @@ def _summary(record: dict, assessment: dict | None) -> str:
     parts.append("audio" if record.get("audio_signal") else "     ")
     if assessment is not None:
         aw = assessment["awareness"]
-        parts.append(f"l1 {aw['l1']:.2f} l2 {aw['l2']:.2f} l3 {aw['l3']:.2f}")
+        levels = aw.get("levels") or ["l1", "l2", "l3"]   # a level may be null (l3 without a lane-change task)
+        parts.append(" ".join(f"{level} {'  -' if aw.get(level) is None else format(aw[level], '.2f')}"
+                              for level in levels))
         top = aw["divergences"][0] if aw["divergences"] else None
         parts.append(f"top {top['kind']} {top['element']} ({top['priority']})" if top else "top -")
     return "situ: " + "  ".join(parts)
 
 
 def run(args) -> int:
-    from .run import parse_consts
+    from .run import parse_consts, plural
 
+    if args.record and args.out and Path(args.record).resolve() == Path(args.out).resolve():
+        print(f"situ simulate: --record and --out name the same file ({args.out}): the input records "
+              "and the assessments must go to different files", file=sys.stderr)
+        return 2
+    if args.no_assess and args.out:
+        print("situ simulate: --out writes assessments, but --no-assess makes none (use --record FILE)",
+              file=sys.stderr)
+        return 2
     try:
         from ..sources.sumo import SimulationConfig, SumoSimulation
         from ..sim.gaze_model import PROFILES
@@ -97,12 +110,18 @@ def run(args) -> int:
     if not args.no_assess:
         from ..config import Config
         from ..pipeline import Assessor
+        from .run import kb_problem
 
         try:
-            assessor = Assessor(config=Config(consts=parse_consts(args.const)), source="sumo:construction_site")
+            sim_config = Config(consts=parse_consts(args.const))
         except ValueError as err:
             print(f"situ simulate: {err}", file=sys.stderr)
             return 2
+        messages = kb_problem(sim_config)
+        if messages:              # clingo's own words, first and alone
+            print("\n".join(messages), file=sys.stderr)
+            return 2
+        assessor = Assessor(config=sim_config, source="sumo:construction_site")
     config = SimulationConfig(profile=args.profile, seed=args.seed, duration=args.duration, rate=args.rate,
                               traffic_seed=args.traffic_seed, step_length=args.step_length,
                               tor_budget=args.tor_budget)
@@ -155,6 +174,6 @@ def run(args) -> int:
                        if value is not None)
     print(f"situ: {frames} frames, {sim_t:.1f} simulated s in {wall:.1f} wall s "
           f"({sim_t / wall if wall > 0 else float('inf'):.2f}x real time); {events or 'no take-over'}"
-          + (f"; {skipped} bad frames skipped" if skipped else ""),
+          + (f"; {plural(skipped, 'bad frame')} skipped" if skipped else ""),
           file=sys.stderr)
     return 0

@@ -1,11 +1,19 @@
-"""Sources of records (CONTRACT.md dicts): JSON-lines files, ROS bags, the SUMO simulator."""
+"""Sources of records (docs/FORMATS.md dicts): JSON-lines files, ROS bags, the SUMO simulator.
+
+Also what a file holds, for the commands that tell a user they gave one command another's file:
+input recordings (a road line and frames: `situ run`, `situ facts`, `situ batch`) and assessments
+(`situ run` / `situ simulate` output: `situ report`)."""
 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Iterator
+from typing import Iterable, Iterator
 
+from ..frame import FrameError, UnreadableRecord, is_assessment_record, is_frame_record, is_road_record
 from .jsonl import read_jsonl_records
+
+#: What a file holds (see file_kind).
+RECORDING, ASSESSMENTS = "recording", "assessments"
 
 
 def read_records(path: str | Path) -> Iterator[dict]:
@@ -18,3 +26,72 @@ def read_records(path: str | Path) -> Iterator[dict]:
         from .bags import read_bag_records  # needs the rosbags library
         return read_bag_records(p)
     return read_jsonl_records(p)
+
+
+def record_kind(record) -> str | None:
+    """``"road"``, ``"frame"`` (an input frame), ``"assessment"`` (an output line) or None."""
+    if is_road_record(record):
+        return "road"
+    if is_frame_record(record):
+        return "frame"
+    if is_assessment_record(record):
+        return "assessment"
+    return None
+
+
+def file_kind(path: str | Path, lines: int = 5) -> str | None:
+    """RECORDING when the first readable JSON lines of a JSON-lines file are a road line or input
+    frames, ASSESSMENTS when they are assessments, None when it cannot tell (not a JSON-lines file,
+    unreadable, empty, or something else). Reads at most `lines` lines; never raises."""
+    p = Path(path)
+    if not p.is_file() or p.name.lower().endswith((".bag", ".mcap", ".db3")):
+        return None
+    records = read_jsonl_records(p)
+    try:
+        for _ in range(lines):
+            try:
+                kind = record_kind(next(records))
+            except FrameError:   # an unreadable line: look at the next one
+                continue
+            if kind in ("road", "frame"):
+                return RECORDING
+            if kind == "assessment":
+                return ASSESSMENTS
+            return None
+    except (StopIteration, OSError):
+        return None
+    finally:
+        records.close()
+    return None
+
+
+def assessments_not_recording(command: str, path: str | Path) -> str:
+    """What a command that reads input frames says when given a file of assessments."""
+    return (f"{command}: {path} holds assessments (the output of situ run / situ simulate --out), not input "
+            f"frames; `situ report {path}` reads it; record inputs with `situ simulate --record`")
+
+
+def recording_not_assessments(command: str, path: str | Path) -> str:
+    """What a command that reads assessments says when given an input recording."""
+    return (f"{command}: {path} is an input recording (a road line and frames, for `situ run`), not "
+            f"assessments; assess it first: `situ run {path} --out assessed.jsonl`, then "
+            f"`{command} assessed.jsonl --input {path}`")
+
+
+def unreadable_as_records(records: Iterable[dict]) -> Iterator[dict]:
+    """The records, with an UnreadableRecord in the place of each line the source could not read
+    (a FrameError raised by next(), after which the source goes on, as read_jsonl_records does).
+    Fed to an Assessor, it raises that FrameError under the frame number the line would have had, so
+    skipping bad frames numbers the frames after it as the input does."""
+    iterator = iter(records)
+    while True:
+        try:
+            record = next(iterator)
+        except StopIteration:
+            return
+        except FrameError as err:
+            if err.frame is None:      # not a frame's line (the road's): nothing to stand in for
+                raise
+            yield UnreadableRecord(err)
+            continue
+        yield record

@@ -17,7 +17,7 @@ normally once, at the start) and ``situ_msgs/Scene`` on ``/situ/scene``; assessm
 ``situ_msgs/Assessment`` on ``/situ/assessment`` with the attention target as ``std_msgs/String``
 on ``/situ/attention_target``.
 
-    for record in read_bag_records("drive.bag"): ...            # CONTRACT.md records
+    for record in read_bag_records("drive.bag"): ...            # docs/FORMATS.md records
     convert_records_to_bag("drive.mcap", records)              # format from the path
     write_assessment_bag("out.bag", assessments)               # stamps default to each "t"
     with AssessmentBagWriter("out_dir", fmt="mcap") as w:       # streaming
@@ -119,7 +119,11 @@ def _check_connections(path: Path, reader, topic: str, msgtype: str, ros_version
     if not conns:
         if required:
             have = ", ".join(sorted({f"{c.topic} ({c.msgtype})" for c in reader.connections})) or "none"
-            raise BagError(f"{path}: no topic {topic}; the bag has: {have}")
+            hint = ""
+            if msgtype == rosmsg.SCENE and any(c.msgtype == rosmsg.ASSESSMENT for c in reader.connections):
+                hint = ("; it holds assessments (the output of `situ run --out-bag`), not a recording: "
+                        "`situ run` reads bags with situ_msgs/Scene messages")
+            raise BagError(f"{path}: no topic {topic}; the bag has: {have}{hint}")
         return []
     expected = _expected_digest(msgtype, ros_version)
     for c in conns:
@@ -170,7 +174,7 @@ def _messages(path: str | Path, topics: Mapping[str, tuple[str, bool]]) -> Itera
 def read_bag_records(
     path: str | Path, *, scene_topic: str = SCENE_TOPIC, road_topic: str = ROAD_TOPIC
 ) -> Iterator[dict]:
-    """The records (CONTRACT.md dicts) of a recording: road records and frame records in bag time
+    """The records (docs/FORMATS.md dicts) of a recording: road records and frame records in bag time
     order; a road message stamped at the same time as a scene comes first.
 
     Works for ROS 1 bags, ROS 2 bag directories (sqlite3 or MCAP) and bare ``.mcap``/``.db3``
@@ -193,7 +197,7 @@ def read_bag_records(
 
 
 def read_bag_assessments(path: str | Path, *, topic: str = ASSESSMENT_TOPIC) -> Iterator[dict]:
-    """The assessments (dicts with the CONTRACT.md output keys) recorded on ``topic``."""
+    """The assessments (dicts with the docs/FORMATS.md output keys) recorded on ``topic``."""
     for _, _, msg in _messages(path, {topic: (rosmsg.ASSESSMENT, True)}):
         yield rosmsg.msg_to_assessment(msg)
 

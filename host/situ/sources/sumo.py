@@ -1,8 +1,8 @@
-"""A live SUMO simulation of the take-over case study as a source of records (CONTRACT.md).
+"""A live SUMO simulation of the take-over case study as a source of records (docs/FORMATS.md).
 
 `SumoSimulation(SimulationConfig(...)).records()` runs SUMO headless through libsumo (in this
 process, with variable subscriptions) and yields first the road record, then one frame record per
-recorded step. Each frame is a dict exactly like one JSON line of CONTRACT.md:
+recorded step. Each frame is a dict exactly like one JSON line of docs/FORMATS.md:
 
 - coordinates are road-aligned: ``x`` the station along the highway from its start, ``y`` the
   lateral offset of the vehicle centre from the median (lanes are 3.2 m wide, lane -1 is the
