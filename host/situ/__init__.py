@@ -2,7 +2,7 @@
 
     from situ import Assessor
     assessor = Assessor()
-    for record in records:            # CONTRACT.md dicts
+    for record in records:            # docs/FORMATS.md dicts
         assessment = assessor.feed(record)
 """
 

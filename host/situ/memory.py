@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .facts import MemoryRow
+from .frame import LIMITS
 
 
 @dataclass
@@ -61,10 +62,12 @@ class Memory:
         self.time = t
 
     def rows(self) -> list[MemoryRow]:
-        """The believed positions now: the `driver` view fed to the KB."""
+        """The believed positions now: the `driver` view fed to the KB, kept inside the supported
+        range of stations (frame.LIMITS): a car remembered at 150 m/s for days would leave it."""
         s = self.state
-        return [MemoryRow(id=e, type=m.type, lane=m.lane, x=float(s[i, 0]), y=float(s[i, 2]),
-                          vx=float(s[i, 1]), length=m.length, width=m.width)
+        lo, hi = LIMITS["position"].low, LIMITS["position"].high
+        return [MemoryRow(id=e, type=m.type, lane=m.lane, x=min(max(float(s[i, 0]), lo), hi),
+                          y=min(max(float(s[i, 2]), lo), hi), vx=float(s[i, 1]), length=m.length, width=m.width)
                 for i, (e, m) in enumerate(zip(self.ids, self.meta))]
 
     def update(self, entity: str, position: tuple[float, float], velocity: tuple[float, float],

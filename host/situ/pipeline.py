@@ -179,8 +179,10 @@ def assess_records(records: Iterable[dict], *, source: str = "<input>", config: 
         assessor = IsolatedAssessor(config=config, source=source, recycle_every=recycle_every, max_rss_mb=max_rss_mb)
     else:
         assessor = Assessor(config=config, source=source)
+    from .sources import unreadable_as_records   # an unreadable line keeps its frame number
+
     try:
-        yield from _assess(assessor, iter(records), skip_bad, on_skip)
+        yield from _assess(assessor, iter(unreadable_as_records(records)), skip_bad, on_skip)
     finally:
         if recycle_every:
             assessor.close()

@@ -349,7 +349,7 @@ def plot_birdseye(assessments: list[dict], row: dict, title: str, records: list[
 
 
 def lane_ends_of(records: list[dict] | None) -> dict[int, float]:
-    """lane -> the nearest station where it ends, from a recording's road line (CONTRACT.md)."""
+    """lane -> the nearest station where it ends, from a recording's road line (docs/FORMATS.md)."""
     ends: dict[int, float] = {}
     for r in records or []:
         for e in ((r.get("road") or {}).get("lane_ends") or []) if isinstance(r, dict) else []:

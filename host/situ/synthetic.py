@@ -1,4 +1,4 @@
-"""Synthetic take-over drives (CONTRACT.md records) for tests, benchmarks and demos.
+"""Synthetic take-over drives (docs/FORMATS.md records) for tests, benchmarks and demos.
 
 A drive on a three-lane carriageway (OpenDRIVE lanes -1 fast, -2 middle, -3 right): the ego car
 drives automated on lane -3, which ends at a construction site; the automation issues a take-over

@@ -43,10 +43,16 @@ def run(args: argparse.Namespace) -> int:
     from situ.commands.run import parse_consts
     from situ.config import Config
 
+    from situ.commands.run import kb_problem
+
     try:
         config = Config(consts=parse_consts(args.const))
     except ValueError as err:
         print(f"situ batch: {err}", file=sys.stderr)
+        return 2
+    messages = kb_problem(config)
+    if messages:                  # clingo's own words, not an error row per drive
+        print("\n".join(messages), file=sys.stderr)
         return 2
     if args.bench:
         counts = tuple(int(x) for x in args.bench_workers.split(",") if x.strip())

@@ -125,6 +125,12 @@ def run(args: argparse.Namespace) -> int:
         return 2
     if args.const:
         defaults["consts"] = dict(args.const)  # checked against the KB with the parameters
+    from situ.commands.run import kb_problem
+
+    messages = kb_problem(config)
+    if messages:                  # clingo's own words, first and alone
+        print("\n".join(messages), file=sys.stderr)
+        return 2
     _master_hint("situ ros")
     return run_node([sys.argv[0], *args.ros_args], name=args.name, base_config=config, defaults=defaults)
 

@@ -16,7 +16,7 @@ Channels (log time = the frame's t in nanoseconds):
   from the sensed ones as translucent ghosts, the world's gaps as translucent boxes on their lane
   (the driver's phantom gaps in magenta), the attention target ringed in yellow, and the L1-L3
   scores as a label above the ego car. Each update first deletes the previous frame's entities.
-- ``/assessment`` (JSON, schema ``situ.Assessment``): the assessment dict of CONTRACT.md.
+- ``/assessment`` (JSON, schema ``situ.Assessment``): the assessment dict of docs/FORMATS.md.
 - ``/tf`` (foxglove.FrameTransforms): ``road`` -> ``ego``, so the 3D panel can follow the ego car.
 
 The coordinate frame is the contract's road-aligned one (x along the road, y left, z up), which is
