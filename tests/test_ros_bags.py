@@ -235,29 +235,133 @@ def test_optional_fields(records):
     assert rosmsg.road_to_record(store.deserialize_ros1(store.serialize_ros1(msg, rosmsg.ROAD), rosmsg.ROAD)) == road
 
 
-def test_null_values_in_assessments():
-    a = {
+def _null_assessment() -> dict:
+    """An assessment dict of Assessment.to_dict()'s shape with every null a field can hold."""
+    return {
         "frame": 3, "t": 0.3,
         "world": {"entities": ["v1"], "gaps": [],
                   "relations": [{"id": "v1", "long": "overlapping", "lane": None, "order": None}],
                   "fluents": [{"fluent": "curr_task(change_lane)", "value": True},
                               {"fluent": "n", "value": 3}, {"fluent": "s", "value": "x"}],
-                  "events": [],
+                  "events": ["change_lane(ego,-2,-1,empty(-1))"],
                   "lane_changes": [{"from": -2, "to": -1, "location": {"kind": "empty", "lane": -1},
                                     "target_position": None}],
-                  "positions": []},
+                  "positions": [],
+                  "ego_lane_change": {"from": -2, "to": -1, "location": {"kind": "empty", "lane": -1}}},
         "driver": {"entities": [], "gaps": [], "relations": [], "fluents": [], "events": [],
-                   "lane_changes": [], "positions": []},
-        "awareness": {"l1": None, "l2": 0.5, "l3": 1.0, "divergences": [], "attention_target": None,
-                      "fixated": []},
+                   "lane_changes": [], "positions": [],
+                   "ego_lane_change": {"from": -3, "to": -2, "location": {"kind": "gap", "rear": "c8", "front": "v2"}}},
+        # a level a KB rule adds (l4), a null score; the levels sorted at the front, as to_dict writes them
+        "awareness": {"l1": None, "l2": 0.5, "l3": 1.0, "l4": 0.25, "levels": ["l1", "l2", "l3", "l4"],
+                      "divergences": [{"kind": "missed_lane_change", "element": "change_lane(-2,-1,gap(v1,v3))",
+                                       "priority": 70,
+                                       "because": [{"kind": "gap_closing", "since": 0.1, "size": 12,
+                                                    "vehicles": ["v1", "v3"], "known": False},
+                                                   {"kind": "not_fixated"}],
+                                       "message": "Lücke v1–v3 \u2014 nicht gesehen"},
+                                      {"kind": "wrong_lane", "element": "v3", "priority": 10, "because": [],
+                                       "message": None}],
+                      "attention_target": None, "fixated": [], "relevant": ["v1", "v3"],
+                      "vehicle_status": {"v1": "known", "v3": "wrong", "v9": "not_relevant"}},
+        "sagat": [{"query": "where(v1)", "level": 1, "truth": "at(-1,ahead)", "predicted": None},
+                  {"query": "where(v3)", "level": 1, "truth": None, "predicted": "at(-2,behind)|at(-1,behind)"}],
         "stale": True, "late": True,
     }
+
+
+def _rosbags_trips():
     for v in (1, 2):
         store = rosmsg.typestore(v)
         ser = store.serialize_ros1 if v == 1 else store.serialize_cdr
         de = store.deserialize_ros1 if v == 1 else store.deserialize_cdr
-        msg = rosmsg.assessment_to_msg(a, rosmsg.RosbagsFlavour(store))
-        assert rosmsg.msg_to_assessment(de(ser(msg, rosmsg.ASSESSMENT), rosmsg.ASSESSMENT)) == a
+        yield rosmsg.RosbagsFlavour(store), lambda msg, ser=ser, de=de: de(ser(msg, rosmsg.ASSESSMENT), rosmsg.ASSESSMENT)
+
+
+def test_null_values_in_assessments():
+    a = _null_assessment()
+    b = json.loads(json.dumps(a))
+    b["world"]["ego_lane_change"] = b["driver"]["ego_lane_change"] = None
+    b["awareness"] = {"levels": [], "divergences": [], "attention_target": None, "fixated": [], "relevant": [],
+                      "vehicle_status": {}}  # a KB that scores no level
+    for flavour, trip in _rosbags_trips():
+        for x in (a, b):
+            msg = rosmsg.assessment_to_msg(x, flavour)
+            back = rosmsg.msg_to_assessment(trip(msg))
+            assert back == x
+            assert json.dumps(back) == json.dumps(x)  # the key order too
+        msg = trip(rosmsg.assessment_to_msg(a, flavour))
+        # the paper's levels in their own fields for consumers that read only those; NaN = null
+        assert math.isnan(msg.awareness.l1) and (msg.awareness.l2, msg.awareness.l3) == (0.5, 1.0)
+        assert [(s.level, s.value) for s in msg.awareness.scores][1:] == [("l2", 0.5), ("l3", 1.0), ("l4", 0.25)]
+        assert [(s.id, s.status) for s in msg.awareness.vehicle_status][1] == ("v3", "wrong")
+        assert len(msg.world.ego_lane_change) == 1 and math.isnan(msg.world.ego_lane_change[0].target_position)
+        msg = trip(rosmsg.assessment_to_msg(b, flavour))
+        assert math.isnan(msg.awareness.l1) and not len(msg.awareness.scores) and not len(msg.world.ego_lane_change)
+
+
+def test_genpy_assessments_round_trip():
+    pytest.importorskip("genpy")
+    from io import BytesIO
+
+    classes = rosmsg.genpy_classes()
+    a = _null_assessment()
+    msg = rosmsg.assessment_to_msg(a, rosmsg.GenpyFlavour(classes))
+    buf = BytesIO()
+    msg.serialize(buf)
+    back = classes["situ_msgs/Assessment"]()
+    back.deserialize(buf.getvalue())
+    assert json.dumps(rosmsg.msg_to_assessment(back)) == json.dumps(a)
+
+
+def test_assessments_from_other_producers():
+    a = _null_assessment()
+    for flavour, trip in _rosbags_trips():
+        # a producer that fills only the fields l1/l2/l3 (scores empty): those are the scores
+        msg = rosmsg.assessment_to_msg(a, flavour)
+        msg.awareness.scores = []
+        msg.awareness.l1 = 0.75
+        back = rosmsg.msg_to_assessment(trip(msg))
+        assert list(back["awareness"])[:5] == ["l1", "l2", "l3", "levels", "divergences"]
+        assert (back["awareness"]["l1"], back["awareness"]["l3"]) == (0.75, 1.0)
+        # scores in any order come back sorted, at the front
+        msg = rosmsg.assessment_to_msg(a, flavour)
+        msg.awareness.scores = list(reversed(msg.awareness.scores))
+        assert json.dumps(rosmsg.msg_to_assessment(trip(msg))) == json.dumps(a)
+        # more than one ego lane change, a score level named like another part: refused
+        msg = rosmsg.assessment_to_msg(a, flavour)
+        msg.driver.ego_lane_change = [msg.world.ego_lane_change[0]] * 2
+        with pytest.raises(rosmsg.MessageError, match="driver.ego_lane_change"):
+            rosmsg.msg_to_assessment(trip(msg))
+        msg = rosmsg.assessment_to_msg(a, flavour)
+        msg.awareness.scores[0].level = "relevant"
+        with pytest.raises(rosmsg.MessageError, match="awareness.scores"):
+            rosmsg.msg_to_assessment(trip(msg))
+        # the causes' details in the message's own types
+        msg = trip(rosmsg.assessment_to_msg(a, flavour))
+        cause = msg.awareness.divergences[0].because[0]
+        assert cause.kind == "gap_closing"
+        assert [(x.key, x.value) for x in cause.details] == [
+            ("since", "0.1"), ("size", "12"), ("vehicles", '["v1","v3"]'), ("known", "false")]
+        assert msg.awareness.divergences[1].message == ""
+    # a score that is not a number, a key the message cannot carry, a level without its score: named
+    flavour = rosmsg.RosbagsFlavour(rosmsg.typestore(1))
+    for mutate, field in [
+        (lambda aw: aw.__setitem__("l4", "high"), "awareness.l4"),
+        (lambda aw: aw.__setitem__("mood", 0.5), "awareness.mood"),
+        (lambda aw: aw.pop("l4"), "awareness.l4"),
+        (lambda aw: aw.__setitem__("levels", "l1"), "awareness.levels"),
+        (lambda aw: aw["divergences"][0]["because"][0].__setitem__("since", math.nan),
+         r"awareness.divergences\[0\].because\[0\].since"),
+        (lambda aw: aw["divergences"][0]["because"][1].pop("kind"), r"awareness.divergences\[0\].because\[1\].kind"),
+    ]:
+        bad = _null_assessment()
+        mutate(bad["awareness"])
+        with pytest.raises(rosmsg.MessageError, match=field):
+            rosmsg.assessment_to_msg(bad, flavour)
+    # without `levels` (an older producer), every other key is a level
+    old = _null_assessment()
+    del old["awareness"]["levels"]
+    assert rosmsg.msg_to_assessment(rosmsg.assessment_to_msg(old, flavour)) == _null_assessment()
 
 
 def test_message_files_parse_in_both_ros_versions():

@@ -25,6 +25,7 @@ import pytest
 from situ import rosmsg
 from situ.config import Config
 from situ.frame import FrameError
+from situ.kb import UnknownConstant
 from situ.pipeline import Assessor, assess_records
 from situ.ros_node import DriveState, LatestSlot, settings_from_params
 from situ.sources import read_records
@@ -76,14 +77,14 @@ KNOWN = {"fixation_threshold": 50, "retention_ms": 8000}
 def test_settings_from_params():
     config, node, warnings = settings_from_params(
         {"fixation_threshold": 70, "consts": {"retention_ms": 4000.0}, "scene_topic": "/sim/scene",
-         "process_noise": 1, "wait_for_road": True, "unknown_thing": 3},
+         "process_noise": 1, "wait_for_road": True},
         base=Config(consts={"fixation_threshold": 60}), known_consts=KNOWN,
     )
     assert config.consts == {"fixation_threshold": 70, "retention_ms": 4000}
     assert config.process_noise == 1.0
     assert node["scene_topic"] == "/sim/scene" and node["wait_for_road"] is True
     assert node["assessment_topic"] == "/situ/assessment"
-    assert warnings == ["ignoring unknown parameter ~unknown_thing"]
+    assert warnings == []
     for bad in ({"consts": {"no_such_const": 1}}, {"fixation_threshold": 0.5}, {"fixation_threshold": True},
                 {"consts": [1]}, {"wait_for_road": "yes"}, {"scene_topic": 3}, {"process_noise": "x"}):
         with pytest.raises(ValueError):
@@ -93,6 +94,20 @@ def test_settings_from_params():
 def test_settings_use_the_kb_constants():
     config, _, _ = settings_from_params({"fixation_threshold": 80})
     assert config.consts == {"fixation_threshold": 80}
+
+
+def test_unknown_parameters_name_the_close_ones():
+    """A misspelt constant would leave the KB's default in force: an error naming the close names."""
+    with pytest.raises(UnknownConstant, match=r"~consts/fixation_treshold: .*no #const fixation_treshold; "
+                                              r"did you mean fixation_threshold"):
+        settings_from_params({"consts": {"fixation_treshold": 95}})
+    with pytest.raises(UnknownConstant, match=r"~fixation_treshold: .*did you mean fixation_threshold"):
+        settings_from_params({"fixation_treshold": 95})
+    with pytest.raises(UnknownConstant, match=r"~scene_topik: .*did you mean scene_topic"):
+        settings_from_params({"scene_topik": "/sim/scene"})
+    with pytest.raises(UnknownConstant, match=r"~unknown_thing: .*the KB constants: .*retention_ms"):
+        settings_from_params({"unknown_thing": 3})
+    assert issubclass(UnknownConstant, ValueError)
 
 
 def test_latest_slot_keeps_only_the_newest():
@@ -365,6 +380,25 @@ def test_parameters_reach_the_kb(client, start_node):
     assert client.json == [a.to_json() for a in expected]
     assert client.json != [a.to_json() for a in _expected(frames)]  # the parameters mattered
     assert "fixation_threshold=95" in node.output() and "retention_ms=4000" in node.output()
+
+
+@ros
+@pytest.mark.parametrize("arg", ["_consts:={fixation_treshold: 95}", "_fixation_treshold:=95"])
+def test_unknown_constants_stop_the_node_at_start(client, tmp_path, arg):
+    if client.rospy.has_param("/situ"):
+        client.rospy.delete_param("/situ")
+    try:
+        proc = subprocess.run(
+            [sys.executable, "-m", "situ.cli", "ros", arg], capture_output=True, text=True, timeout=90,
+            stdin=subprocess.DEVNULL, env=dict(os.environ, PYTHONUNBUFFERED="1"), cwd=ROOT,
+        )
+    finally:
+        if client.rospy.has_param("/situ"):  # rospy set the command-line parameters
+            client.rospy.delete_param("/situ")
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 2, out
+    assert "not started" in out and "did you mean fixation_threshold" in out, out
+    assert "Traceback" not in out, out
 
 
 @ros

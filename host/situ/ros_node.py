@@ -18,6 +18,9 @@ Publishes:
 Parameters: ``~wait_for_road`` (false: assess scenes before any road arrives); every KB
 ``#const`` by its own name (``~fixation_threshold``, ``~retention_ms``, ...) or all of them in a
 dict ``~consts``; the host's knobs of situ.config.Config by their names (``~process_noise``, ...).
+A private parameter that is none of these (``~fixation_treshold``) is an error, as a name in
+``~consts`` that is no ``#const`` of the KB: the node logs it with the close names and exits with
+status 2 at start instead of running with the KB's defaults.
 
 The node never queues frames: the subscriber keeps at most one message (queue_size=1) and a
 single worker always assesses the newest scene, dropping those it could not get to (counted and
@@ -30,14 +33,16 @@ catkin build is needed.
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import json
 import sys
 import threading
 import time
-from typing import Any, Callable, Mapping
+from typing import Any, Callable, Iterable, Mapping
 
 from situ import rosmsg
 from situ.config import Config
+from situ.kb import UnknownConstant
 
 SCENE_TOPIC = "/situ/scene"
 ROAD_TOPIC = "/situ/road"
@@ -62,6 +67,12 @@ _CONFIG_KNOBS = {f.name for f in dataclasses.fields(Config)} - {"consts"}
 # pieces that need no ROS (unit-testable)
 
 
+def _close_names(name: str, candidates: Iterable[str]) -> str:
+    """``"; did you mean a, b?"`` for the candidates close to ``name``, or ``""``."""
+    close = difflib.get_close_matches(name, sorted(set(candidates)), n=5, cutoff=0.6)
+    return f"; did you mean {', '.join(close)}?" if close else ""
+
+
 def settings_from_params(
     params: Mapping[str, Any], base: Config | None = None, known_consts: Mapping[str, int] | None = None
 ) -> tuple[Config, dict[str, Any], list[str]]:
@@ -69,7 +80,10 @@ def settings_from_params(
 
     ``params`` maps private names (without ``~``) to values. KB constants are recognised by the
     names in ``known_consts`` (default: situ.kb.kb_constants()); a ``consts`` dict may hold more.
-    Raises ValueError for a constant the KB does not declare or a value of the wrong kind.
+    Raises situ.kb.UnknownConstant (a ValueError) for a ``consts`` entry the KB does not declare
+    and for a parameter that is neither the node's, nor a Config knob, nor a KB constant (a
+    misspelt constant would otherwise leave the KB's default in force), naming the close names;
+    ValueError for a value of the wrong kind.
     """
     if known_consts is None:
         from situ.kb import kb_constants
@@ -83,7 +97,8 @@ def settings_from_params(
 
     def const(name: str, value: Any) -> None:
         if name not in known_consts:
-            raise ValueError(f"~consts: the KB has no #const {name!r}")
+            hint = _close_names(name, known_consts) or f"; the KB's constants: {', '.join(sorted(known_consts))}"
+            raise UnknownConstant(f"~consts/{name}: the knowledge base has no #const {name}{hint}")
         if isinstance(value, bool) or not isinstance(value, int):
             if isinstance(value, float) and value.is_integer():
                 value = int(value)
@@ -111,7 +126,11 @@ def settings_from_params(
                 raise ValueError(f"~{name} must be a number, got {value!r}")
             knobs[name] = None if value is None else float(value)
         else:
-            warnings.append(f"ignoring unknown parameter ~{name}")
+            hint = _close_names(name, [*known_consts, *_CONFIG_KNOBS, *NODE_PARAMS, "consts"])
+            raise UnknownConstant(
+                f"~{name}: no parameter of the node, no knob of situ.config.Config and no #const of "
+                f"the knowledge base{hint or '; the KB constants: ' + ', '.join(sorted(known_consts))}"
+            )
     config = dataclasses.replace(base, consts=consts, **knobs)
     return config, node, warnings
 
@@ -358,11 +377,16 @@ def run_node(
     """Initialise rospy, build the node and spin until shutdown (Ctrl-C)."""
     import rospy
 
-    rospy.init_node(name, argv=argv)
+    try:
+        rospy.init_node(name, argv=argv)
+    except rospy.exceptions.ROSInitException as err:  # e.g. a _param:=value that is no YAML
+        print(f"situ ros: {err}", file=sys.stderr, flush=True)
+        return 2
     try:
         node = SituNode(base_config, defaults)
-    except ValueError as err:
-        rospy.logfatal(f"situ: {err}")
+    except ValueError as err:  # UnknownConstant, a parameter of the wrong kind
+        rospy.logfatal(f"situ: not started: {err}")
+        rospy.signal_shutdown("bad parameters")
         return 2
     node.spin()
     return 0

@@ -22,6 +22,15 @@ where ROS forbids them: ``ID`` → ``id`` (ROS 2 field names are lower case), ``
 ``null`` travels as ``""`` (strings), ``0`` (a relation's order, which is otherwise >= 1) or NaN
 (floats); optional scene fields carry a ``has_*`` flag. A fluent's value travels as JSON text.
 
+An assessment's ``awareness`` holds a number (or null) for every score level the KB defines
+(``l1``, ``l2``, ``l3`` and any level a rule adds), and ``levels`` names them: they travel as
+``Score[] scores`` (null as NaN; ``levels`` is rebuilt from them), and the paper's three levels
+also in the fields ``l1``/``l2``/``l3`` (NaN = null or absent) for consumers that read only those. ``vehicle_status`` (a dict id → status) travels as ``VehicleStatus[]``; a view's
+``ego_lane_change`` (null or one lane change without a target) as a ``LaneChange[]`` of 0 or 1
+elements. A divergence's causes (``because``: ``{"kind": cause, detail: value, ...}``) travel as
+``Cause[]``, each detail's value as JSON text (open vocabulary, like a fluent's value). The SAGAT
+queries (``sagat``) travel as ``SagatQuery[]``, a null answer as ``""``.
+
 .. _rosbags: https://gitlab.com/ternaris/rosbags
 """
 
@@ -39,8 +48,8 @@ PACKAGE = "situ_msgs"
 #: The message types, in dependency order (as in ros/situ_msgs/CMakeLists.txt).
 TYPE_NAMES = (
     "Ego", "Automation", "Vehicle", "Gaze", "LaneEnd", "Road", "Scene",
-    "Divergence", "Gap", "Relation", "Fluent", "Location", "LaneChange", "Position",
-    "View", "Awareness", "Assessment",
+    "Detail", "Cause", "Divergence", "Gap", "Relation", "Fluent", "Location", "LaneChange", "Position",
+    "View", "Score", "VehicleStatus", "Awareness", "SagatQuery", "Assessment",
 )  # fmt: skip
 
 # rosbags type names (ROS 2 spelling, used by rosbags for both ROS versions)
@@ -473,6 +482,29 @@ def road_to_record(msg) -> dict:
 # assessments: dicts ↔ Assessment
 
 
+def _lane_change_to_msg(lc: Mapping, flavour, p: str, target: bool = True):
+    """A lane change ``{"from", "to", "location"[, "target_position"]}``; without ``target`` (the
+    ego's lane change) its target_position is NaN."""
+    if not isinstance(lc, Mapping):
+        raise MessageError(f"expected an object, got {lc!r}", p)
+    loc = lc.get("location") or {}
+    if not isinstance(loc, Mapping):
+        raise MessageError("expected an object", f"{p}.location")
+    return flavour.make(
+        f"{PACKAGE}/LaneChange",
+        from_lane=_int(_get(lc, "from", p), f"{p}.from"),
+        to_lane=_int(_get(lc, "to", p), f"{p}.to"),
+        location=flavour.make(
+            f"{PACKAGE}/Location",
+            kind=_str(loc.get("kind", ""), f"{p}.location.kind"),
+            rear=_opt_str(loc.get("rear"), f"{p}.location.rear"),
+            front=_opt_str(loc.get("front"), f"{p}.location.front"),
+            lane=0 if loc.get("lane") is None else _int(loc["lane"], f"{p}.location.lane"),
+        ),
+        target_position=_opt_float(lc.get("target_position"), f"{p}.target_position") if target else math.nan,
+    )
+
+
 def _view_to_msg(view: Mapping, flavour, path: str):
     gaps = [
         flavour.make(
@@ -502,25 +534,14 @@ def _view_to_msg(view: Mapping, flavour, path: str):
         )
         for i, f in enumerate(view.get("fluents", []))
     ]
-    changes = []
-    for i, lc in enumerate(view.get("lane_changes", [])):
-        p = f"{path}.lane_changes[{i}]"
-        loc = lc.get("location") or {}
-        changes.append(
-            flavour.make(
-                f"{PACKAGE}/LaneChange",
-                from_lane=_int(lc["from"], f"{p}.from"),
-                to_lane=_int(lc["to"], f"{p}.to"),
-                location=flavour.make(
-                    f"{PACKAGE}/Location",
-                    kind=_str(loc.get("kind", ""), f"{p}.location.kind"),
-                    rear=_opt_str(loc.get("rear"), f"{p}.location.rear"),
-                    front=_opt_str(loc.get("front"), f"{p}.location.front"),
-                    lane=0 if loc.get("lane") is None else _int(loc["lane"], f"{p}.location.lane"),
-                ),
-                target_position=_opt_float(lc.get("target_position"), f"{p}.target_position"),
-            )
-        )
+    changes = [
+        _lane_change_to_msg(lc, flavour, f"{path}.lane_changes[{i}]")
+        for i, lc in enumerate(_list(view.get("lane_changes", []), f"{path}.lane_changes"))
+    ]
+    ego_change = view.get("ego_lane_change")
+    ego_changes = [] if ego_change is None else [
+        _lane_change_to_msg(ego_change, flavour, f"{path}.ego_lane_change", target=False)
+    ]
     positions = [
         flavour.make(
             f"{PACKAGE}/Position",
@@ -543,7 +564,63 @@ def _view_to_msg(view: Mapping, flavour, path: str):
         events=[_str(e, f"{path}.events[{i}]") for i, e in enumerate(view.get("events", []))],
         lane_changes=changes,
         positions=positions,
+        ego_lane_change=ego_changes,
     )
+
+
+#: The parts of an assessment's awareness that are not score levels (Awareness.to_dict order).
+AWARENESS_PARTS = ("levels", "divergences", "attention_target", "fixated", "relevant", "vehicle_status")
+
+
+def _json_text(value: Any, path: str) -> str:
+    try:
+        return json.dumps(value, separators=(",", ":"), allow_nan=False)
+    except (TypeError, ValueError) as err:
+        raise MessageError(f"not a JSON value ({err}): {value!r}", path) from None
+
+
+def _divergence_to_msg(d: Mapping, flavour, p: str):
+    if not isinstance(d, Mapping):
+        raise MessageError(f"expected an object, got {d!r}", p)
+    causes = []
+    for j, cause in enumerate(_list(d.get("because", []), f"{p}.because")):
+        q = f"{p}.because[{j}]"
+        if not isinstance(cause, Mapping):
+            raise MessageError(f"expected an object, got {cause!r}", q)
+        details = [
+            flavour.make(f"{PACKAGE}/Detail", key=_str(key, q), value=_json_text(v, f"{q}.{key}"))
+            for key, v in cause.items()
+            if key != "kind"
+        ]
+        causes.append(
+            flavour.make(f"{PACKAGE}/Cause", kind=_str(_get(cause, "kind", q), f"{q}.kind"), details=details)
+        )
+    return flavour.make(
+        f"{PACKAGE}/Divergence",
+        kind=_str(_get(d, "kind", p), f"{p}.kind"),
+        element=_str(_get(d, "element", p), f"{p}.element"),
+        priority=_int(_get(d, "priority", p), f"{p}.priority"),
+        because=causes,
+        message=_opt_str(d.get("message"), f"{p}.message"),
+    )
+
+
+def _scores_of(aw: Mapping) -> dict[str, float]:
+    """``{level: score or NaN}`` sorted by level: the levels ``awareness.levels`` names (without
+    it, every key that is not one of the other parts). A key the message could not carry fails."""
+    if not isinstance(aw, Mapping):
+        raise MessageError("expected an object", "awareness")
+    if "levels" in aw:
+        levels = [_str(x, f"awareness.levels[{i}]") for i, x in enumerate(_list(aw["levels"], "awareness.levels"))]
+        for key in aw:
+            if key not in AWARENESS_PARTS and key not in levels:
+                raise MessageError("not a score level (awareness.levels does not name it)", f"awareness.{key}")
+        for level in levels:
+            if level in AWARENESS_PARTS:
+                raise MessageError(f"a score level may not be called {level!r}", "awareness.levels")
+    else:
+        levels = [str(k) for k in aw if k not in AWARENESS_PARTS]
+    return {level: _opt_float(_get(aw, level, "awareness"), f"awareness.{level}") for level in sorted(set(levels))}
 
 
 def assessment_to_msg(assessment: Mapping, flavour, stamp_ns: int | None = None, frame_id: str = FRAME_ID):
@@ -557,22 +634,34 @@ def assessment_to_msg(assessment: Mapping, flavour, stamp_ns: int | None = None,
     aw = assessment.get("awareness", {})
     t = _float(assessment["t"], "t")
     divergences = [
-        flavour.make(
-            f"{PACKAGE}/Divergence",
-            kind=_str(d["kind"], f"awareness.divergences[{i}].kind"),
-            element=_str(d["element"], f"awareness.divergences[{i}].element"),
-            priority=_int(d["priority"], f"awareness.divergences[{i}].priority"),
-        )
-        for i, d in enumerate(aw.get("divergences", []))
+        _divergence_to_msg(d, flavour, f"awareness.divergences[{i}]")
+        for i, d in enumerate(_list(aw.get("divergences", []), "awareness.divergences"))
     ]
+    scores = _scores_of(aw)
+    status = aw.get("vehicle_status") or {}
+    if not isinstance(status, Mapping):
+        raise MessageError(f"expected an object, got {status!r}", "awareness.vehicle_status")
     awareness = flavour.make(
         f"{PACKAGE}/Awareness",
-        l1=_opt_float(aw.get("l1"), "awareness.l1"),
-        l2=_opt_float(aw.get("l2"), "awareness.l2"),
-        l3=_opt_float(aw.get("l3"), "awareness.l3"),
+        l1=scores.get("l1", math.nan),
+        l2=scores.get("l2", math.nan),
+        l3=scores.get("l3", math.nan),
         divergences=divergences,
         attention_target=_opt_str(aw.get("attention_target"), "awareness.attention_target"),
         fixated=[_str(e, f"awareness.fixated[{i}]") for i, e in enumerate(aw.get("fixated", []))],
+        scores=[flavour.make(f"{PACKAGE}/Score", level=level, value=v) for level, v in scores.items()],
+        relevant=[
+            _str(e, f"awareness.relevant[{i}]")
+            for i, e in enumerate(_list(aw.get("relevant", []), "awareness.relevant"))
+        ],
+        vehicle_status=[
+            flavour.make(
+                f"{PACKAGE}/VehicleStatus",
+                id=_str(vid, "awareness.vehicle_status"),
+                status=_str(s, f"awareness.vehicle_status.{vid}"),
+            )
+            for vid, s in status.items()
+        ],
     )
     return flavour.make(
         f"{PACKAGE}/Assessment",
@@ -582,6 +671,16 @@ def assessment_to_msg(assessment: Mapping, flavour, stamp_ns: int | None = None,
         world=_view_to_msg(assessment.get("world", {}), flavour, "world"),
         driver=_view_to_msg(assessment.get("driver", {}), flavour, "driver"),
         awareness=awareness,
+        sagat=[
+            flavour.make(
+                f"{PACKAGE}/SagatQuery",
+                query=_str(_get(q, "query", f"sagat[{i}]"), f"sagat[{i}].query"),
+                level=_int(_get(q, "level", f"sagat[{i}]"), f"sagat[{i}].level"),
+                truth=_opt_str(q.get("truth"), f"sagat[{i}].truth"),
+                predicted=_opt_str(q.get("predicted"), f"sagat[{i}].predicted"),
+            )
+            for i, q in enumerate(_list(assessment.get("sagat", []), "sagat"))
+        ],
         stale=bool(assessment.get("stale", False)),
         late=bool(assessment.get("late", False)),
     )
@@ -598,7 +697,20 @@ def _location_to_dict(loc) -> dict:
     return out
 
 
-def _view_to_dict(v) -> dict:
+def _lane_change_to_dict(lc, target: bool = True) -> dict:
+    out: dict[str, Any] = {
+        "from": int(lc.from_lane),
+        "to": int(lc.to_lane),
+        "location": _location_to_dict(lc.location),
+    }
+    if target:
+        out["target_position"] = _none_if_nan(lc.target_position)
+    return out
+
+
+def _view_to_dict(v, path: str) -> dict:
+    if len(v.ego_lane_change) > 1:
+        raise MessageError(f"at most one element, got {len(v.ego_lane_change)}", f"{path}.ego_lane_change")
     return {
         "entities": [str(e) for e in v.entities],
         "gaps": [
@@ -616,15 +728,7 @@ def _view_to_dict(v) -> dict:
         ],
         "fluents": [{"fluent": str(f.fluent), "value": json.loads(f.value)} for f in v.fluents],
         "events": [str(e) for e in v.events],
-        "lane_changes": [
-            {
-                "from": int(lc.from_lane),
-                "to": int(lc.to_lane),
-                "location": _location_to_dict(lc.location),
-                "target_position": _none_if_nan(lc.target_position),
-            }
-            for lc in v.lane_changes
-        ],
+        "lane_changes": [_lane_change_to_dict(lc) for lc in v.lane_changes],
         "positions": [
             {
                 "id": str(q.id),
@@ -637,28 +741,63 @@ def _view_to_dict(v) -> dict:
             }
             for q in v.positions
         ],
+        "ego_lane_change": _lane_change_to_dict(v.ego_lane_change[0], target=False) if len(v.ego_lane_change) else None,
     }
+
+
+def _divergence_to_dict(d) -> dict:
+    return {
+        "kind": str(d.kind),
+        "element": str(d.element),
+        "priority": int(d.priority),
+        "because": [
+            {"kind": str(c.kind), **{str(x.key): json.loads(x.value) for x in c.details}} for c in d.because
+        ],
+        "message": _none_if_empty(str(d.message)),
+    }
+
+
+def _scores_to_dict(aw) -> dict[str, float | None]:
+    """The score levels, sorted by name; from ``scores``, or, when a producer left that empty,
+    from the fields l1/l2/l3 (NaN = absent)."""
+    if len(aw.scores):
+        pairs = [(str(s.level), _none_if_nan(s.value)) for s in aw.scores]
+    else:
+        pairs = [(k, float(getattr(aw, k))) for k in ("l1", "l2", "l3")]
+        pairs = [(k, x) for k, x in pairs if not math.isnan(x)]
+    for level, _ in pairs:
+        if level in AWARENESS_PARTS:
+            raise MessageError(f"a score level may not be called {level!r}", "awareness.scores")
+    return dict(sorted(pairs, key=lambda kv: kv[0]))
 
 
 def msg_to_assessment(msg) -> dict:
     """A ``situ_msgs/Assessment`` (either flavour) as the assessment dict (CONTRACT.md keys)."""
     aw = msg.awareness
+    scores = _scores_to_dict(aw)
     out = {
         "frame": int(msg.frame),
         "t": float(msg.t),
-        "world": _view_to_dict(msg.world),
-        "driver": _view_to_dict(msg.driver),
+        "world": _view_to_dict(msg.world, "world"),
+        "driver": _view_to_dict(msg.driver, "driver"),
         "awareness": {
-            "l1": _none_if_nan(aw.l1),
-            "l2": _none_if_nan(aw.l2),
-            "l3": _none_if_nan(aw.l3),
-            "divergences": [
-                {"kind": str(d.kind), "element": str(d.element), "priority": int(d.priority)}
-                for d in aw.divergences
-            ],
+            **scores,
+            "levels": list(scores),
+            "divergences": [_divergence_to_dict(d) for d in aw.divergences],
             "attention_target": _none_if_empty(str(aw.attention_target)),
             "fixated": [str(e) for e in aw.fixated],
+            "relevant": [str(e) for e in aw.relevant],
+            "vehicle_status": {str(s.id): str(s.status) for s in aw.vehicle_status},
         },
+        "sagat": [
+            {
+                "query": str(q.query),
+                "level": int(q.level),
+                "truth": _none_if_empty(str(q.truth)),
+                "predicted": _none_if_empty(str(q.predicted)),
+            }
+            for q in msg.sagat
+        ],
     }
     if msg.stale or msg.late:
         out["stale"] = bool(msg.stale)

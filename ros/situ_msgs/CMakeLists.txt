@@ -5,8 +5,8 @@ project(situ_msgs)
 # these files at run time (rosbags for bags, genpy for the live ROS 1 node).
 set(SITU_MSGS
   Ego.msg Automation.msg Vehicle.msg Gaze.msg LaneEnd.msg Road.msg Scene.msg
-  Divergence.msg Gap.msg Relation.msg Fluent.msg Location.msg LaneChange.msg Position.msg
-  View.msg Awareness.msg Assessment.msg
+  Detail.msg Cause.msg Divergence.msg Gap.msg Relation.msg Fluent.msg Location.msg LaneChange.msg Position.msg
+  View.msg Score.msg VehicleStatus.msg Awareness.msg SagatQuery.msg Assessment.msg
 )
 
 find_package(catkin QUIET COMPONENTS message_generation std_msgs)

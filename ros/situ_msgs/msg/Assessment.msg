@@ -8,3 +8,4 @@ View driver
 Awareness awareness
 bool stale                 # the previous assessment, carried because this frame was late
 bool late                  # the solve missed its per-frame time budget
+SagatQuery[] sagat         # the KB's SAGAT queries, sorted by query

@@ -6,3 +6,5 @@ Fluent[] fluents
 string[] events
 LaneChange[] lane_changes
 Position[] positions
+LaneChange[] ego_lane_change   # the lane change the ego car makes in this frame: 0 or 1 element
+                               # (JSON null when empty); its target_position is NaN
