@@ -78,9 +78,9 @@ initiates(W, takeover_request_end, takeover_request, false, T) :- occurs_at(W, t
 terminates(W, takeover_request_end, curr_task(build_sit_aware), T) :-
     occurs_at(W, takeover_request_end, T), not obs(W, automation, false, T).
 
-% A take-over request is active in view W at T (known before, or starting now).
+% A take-over request is active in view W at T (known before; one that starts at
+% the take-over gives the lane-change task through takeover_request_start).
 tor_active(W, T) :- was(W, takeover_request, true, T).
-tor_active(W, T) :- obs(W, takeover_request, true, T).
 
 %*! takeover_manual
 Event: the driver takes over control: the fluent automation was true and the sensed automation state is false. Initiates curr_task(change_lane) (when a take-over was requested), terminates automation and curr_task(build_sit_aware).
