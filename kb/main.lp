@@ -13,6 +13,7 @@
 #include "tasks/lane_change.lp".
 #include "tasks/awareness.lp".
 #include "tasks/explain.lp".
+#include "tasks/sagat.lp".
 
 #show.
 #show at/7.
@@ -36,3 +37,4 @@
 #show ego_lane_change/5.
 #show because/4.
 #show detail/6.
+#show sagat/5.

@@ -16,6 +16,8 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "host"))
+from situ.kb import HOST_SHOW  # noqa: E402  (what the host drains: listed from the host itself)
 KB = ROOT / "kb"
 OUT = ROOT / "docs" / "KB.md"
 _BLOCK = re.compile(r"^%\*!\s*(?P<head>[^\n]*)\n(?P<body>.*?)^\*%", re.S | re.M)
@@ -48,10 +50,8 @@ def render() -> str:
            "first (`world`: sensed, `driver`: the driver's mental belief state) and the frame last.", "",
            "## What the host reads (the output interface)", "",
            "`kb/main.lp` shows, for the command line: " + ", ".join(f"`{s}`" for s in _SHOW.findall(main)) + ". "
-           "The host drains `at/7`, `rel_long/4`, `rel_lane/4`, `rel_order/4`, `gap_size/4`, `gap_lane/4`, "
-           "`holds_at/4`, `occurs_at/3`, `possible/3` (with the clingo-dl value of `target(W,C,T)`), "
-           "`divergence/4`, `score/3`, `attention_target/2`, `relevant/2`, `vehicle_status/3`, "
-           "`ego_lane_change/5`, `sense/2` and `memory/3` (see `host/situ/kb.py`, `HOST_SHOW`). Inside them "
+           "The host drains " + ", ".join(f"`{n}/{a}`" for n, a in HOST_SHOW) + " and the clingo-dl value of "
+           "`target(W,C,T)` of each possible lane change (`host/situ/kb.py`, `HOST_SHOW`). Inside them "
            "the vocabulary is open: a divergence kind, score level, vehicle status, fluent or event that a "
            "rule adds reaches the JSON, `situ batch` and `situ report` with no host change.", ""]
     for name in files:

@@ -185,10 +185,13 @@ class Assessment:
     awareness: Awareness
     stale: bool = False        # True: the previous assessment, carried because this frame was late
     late: bool = False
+    # The KB's SAGAT queries (sagat/5): {"query", "level", "truth" (world), "predicted" (driver)}
+    sagat: list[dict] = field(default_factory=list)
 
     def to_dict(self) -> dict:
         out = {"frame": self.frame, "t": self.t, "world": self.world.to_dict(),
-               "driver": self.driver.to_dict(), "awareness": self.awareness.to_dict()}
+               "driver": self.driver.to_dict(), "awareness": self.awareness.to_dict(),
+               "sagat": self.sagat}
         if self.stale or self.late:
             out["stale"] = self.stale
             out["late"] = self.late
@@ -326,4 +329,14 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
         attention_target=targets[0] if targets else None,
         fixated=fixated, relevant=relevant, vehicle_status=status,
     )
-    return Assessment(frame, t, views["world"], views["driver"], awareness)
+    # SAGAT queries: the world view's answer is the truth, the driver view's the prediction (a view
+    # with several answers to one query gets them all, sorted, joined by "|").
+    probes: dict[str, dict] = {}
+    for query, level, w, answer in sorted(model.get("sagat")):
+        entry = probes.setdefault(text(query), {"query": text(query), "level": value(level),
+                                                "truth": None, "predicted": None})
+        key = {"world": "truth", "driver": "predicted"}.get(text(w))
+        if key is not None:
+            entry[key] = text(answer) if entry[key] is None else f"{entry[key]}|{text(answer)}"
+    return Assessment(frame, t, views["world"], views["driver"], awareness,
+                      sagat=[probes[q] for q in sorted(probes)])

@@ -608,7 +608,7 @@ def _drive_section(drive: dict, records: list[dict] | None = None) -> str:
 
 
 def build_report(results: str | os.PathLike, *, records: list[dict] | None = None, max_drives: int = 12,
-                 title: str | None = None) -> str:
+                 title: str | None = None, sagat: str | os.PathLike | None = None) -> str:
     """The report as one HTML string."""
     res = load_results(results, records)
     summary = res["summary"]
@@ -639,6 +639,10 @@ def build_report(results: str | os.PathLike, *, records: list[dict] | None = Non
             if rows:  # the batch's rows (from the input records) know the TOR exactly
                 drive["rows"] = rows
         out.append(_drive_section(drive, records))
+    if sagat is not None:   # `situ sagat score --out SUMMARY.csv`: the validation against people
+        from .sagat_report import section
+
+        out.append(section(sagat))
     out.append("</body></html>")
     return "\n".join(out) + "\n"
 

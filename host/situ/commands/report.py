@@ -24,6 +24,8 @@ def register(subparsers) -> None:
     p.add_argument("--max-drives", type=int, default=12, metavar="N",
                    help="per-drive sections for at most N drives (default 12; -1: all)")
     p.add_argument("--title", help="the report's title")
+    p.add_argument("--sagat", metavar="SUMMARY.csv",
+                   help="add the SAGAT section: the summary of `situ sagat score --out SUMMARY.csv`")
     p.set_defaults(func=run)
 
 
@@ -78,8 +80,10 @@ def run(args: argparse.Namespace) -> int:
             print(f"situ report: --input {args.input}: {err}", file=sys.stderr)
             return 2
     try:
+        if args.sagat and not Path(args.sagat).is_file():
+            raise ValueError(f"--sagat {args.sagat}: no such file (write it with situ sagat score --out)")
         path = report.write_report(args.results, args.out, records=records, max_drives=args.max_drives,
-                                   title=args.title)
+                                   title=args.title, sagat=args.sagat)
     except ValueError as err:
         print(f"situ report: {err}", file=sys.stderr)
         return 2

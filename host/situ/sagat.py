@@ -1,0 +1,615 @@
+"""SAGAT freeze probes: validate and calibrate the driver model against people.
+
+The queries are KB rules (kb/tasks/sagat.lp) answered in both views at every frame: the world
+view's answer is the truth, the driver view's situ's prediction of the driver's answer (the
+assessment's top-level ``sagat`` list). This module is the study side (docs/SAGAT.md):
+
+- ``plan``: assess recordings, freeze them at the take-over request, the take-over and the lane
+  change of each drive (or at given times) and write the query sheet
+  ``drive,t,query,level,question,truth,predicted`` (question text from the templates of
+  kb/messages/sagat/<language>.ini, never from code);
+- ``score``: compare participants' answers ``participant,drive,t,query,answer`` with truth and
+  prediction: per participant and level the SAGAT score, situ's agreement, Cohen's kappa, error
+  precision and recall, the "driver knows everything" baseline, and the correlation of situ's
+  L1-L3 at the freeze with the participant's score;
+- ``fit``: the KB constants that best predict the answers, by a grid search on Dask.
+
+Each drive is one Dask task (``freeze_drive``, the per-drive task pattern of situ.batch): it
+assesses the recording with ``Config(consts=...)`` and returns the SAGAT answers and the scores
+at its freeze frames. Nothing here knows a query's name: queries, levels and answers are the KB's.
+"""
+
+from __future__ import annotations
+
+import configparser
+import csv
+import itertools
+import math
+import os
+import string
+import sys
+import time
+import uuid
+from collections import Counter, defaultdict
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Iterable
+
+from .kb import kb_constants, kb_dir
+
+SHEET_COLUMNS = ["drive", "t", "query", "level", "question", "truth", "predicted"]
+ANSWER_COLUMNS = ["participant", "drive", "t", "query", "answer"]
+SUMMARY_COLUMNS = ["participant", "level", "n", "sagat_score", "agreement", "kappa",
+                   "error_precision", "error_recall"]
+# Beyond the contract's columns: the baseline "the driver knows everything" (predicted = truth)
+# and situ's score of the level at the freezes against the participant's score there.
+EXTRA_COLUMNS = ["baseline_agreement", "baseline_kappa", "freezes", "situ_score_mean", "situ_score_r"]
+# The columns of `situ sagat fit --out` after the participant, the grid's constants and n.
+FIT_METRICS = ["agreement", "kappa", "sagat_score", "error_precision", "error_recall"]
+FREEZE_COLUMNS = ["participant", "drive", "t", "level", "n", "sagat_score", "agreement", "situ_score"]
+ALL = "all"
+UNKNOWN = "unknown"      # a blank answer: the participant does not know
+TIME_DIGITS = 3          # freeze times in the sheet, in seconds
+
+
+class SagatError(ValueError):
+    """A malformed sheet, answers file, grid or question template file."""
+
+
+# --------------------------------------------------------------------------- queries and questions
+
+
+def split_query(query: str) -> tuple[str, list[str]]:
+    """A query's text as the assessment writes it (strings bare), e.g. "where(v3)" ->
+    ("where", ["v3"]), "at_most(-2,between(a,b))" -> ("at_most", ["-2", "between(a,b)"])."""
+    query = query.strip()
+    open_at = query.find("(")
+    if open_at < 0 or not query.endswith(")"):
+        return query, []
+    name, inner = query[:open_at], query[open_at + 1:-1]
+    args, depth, current = [], 0, []
+    quoted = False
+    for ch in inner:
+        if ch == '"':
+            quoted = not quoted
+        elif not quoted and ch in "([":
+            depth += 1
+        elif not quoted and ch in ")]":
+            depth -= 1
+        if ch == "," and depth == 0 and not quoted:
+            args.append("".join(current))
+            current = []
+        else:
+            current.append(ch)
+    args.append("".join(current))
+    return name, args
+
+
+def query_kind(query: str) -> str:
+    """The query's name (its functor): the answers of one kind share their answer categories."""
+    return split_query(query)[0]
+
+
+def normal_answer(answer: Any) -> str:
+    """An answer as compared: without spaces (at(-2, behind) = at(-2,behind)); blank = unknown."""
+    if answer is None:
+        return UNKNOWN
+    text = "".join(str(answer).split())
+    return text or UNKNOWN
+
+
+def _number_text(x: float) -> str:
+    return str(int(x)) if float(x).is_integer() else f"{x:g}"
+
+
+def template_fields(consts: dict[str, int] | None = None) -> dict[str, str]:
+    """The KB constants a question may name (with the run's overrides), and for NAME_cm / NAME_ms
+    NAME_m / NAME_s in metres / seconds."""
+    values = {**kb_constants(), **(consts or {})}
+    fields: dict[str, str] = {}
+    for name, value in values.items():
+        fields[name] = str(value)
+        if name.endswith("_cm"):
+            fields[name[:-3] + "_m"] = _number_text(value / 100)
+        elif name.endswith("_ms"):
+            fields[name[:-3] + "_s"] = _number_text(value / 1000)
+    return fields
+
+
+class _Fields(string.Formatter):
+    def get_value(self, key, args, kwargs):
+        if isinstance(key, int):
+            return args[key] if key < len(args) else "?"
+        return kwargs.get(key, "?")
+
+
+class Questions:
+    """The question templates of one language: kb/messages/sagat/<language>.ini."""
+
+    def __init__(self, language: str = "en", path: str | os.PathLike | None = None,
+                 consts: dict[str, int] | None = None):
+        self.path = Path(path) if path else kb_dir() / "messages" / "sagat" / f"{language}.ini"
+        if not self.path.exists():
+            found = sorted(p.stem for p in self.path.parent.glob("*.ini"))
+            raise SagatError(f"no SAGAT questions for language {language!r} ({self.path}); "
+                             f"available: {', '.join(found) or 'none'}")
+        parser = configparser.ConfigParser(interpolation=None, delimiters=("=",))
+        parser.optionxform = str
+        try:
+            parser.read(self.path, encoding="utf-8")
+        except configparser.Error as err:
+            raise SagatError(f"{self.path}: {err}") from None
+        if not parser.has_section("questions"):
+            raise SagatError(f"{self.path}: no [questions] section")
+        self.templates = dict(parser.items("questions"))
+        self.words = dict(parser.items("words")) if parser.has_section("words") else {}
+        self.fields = template_fields(consts)
+        self._format = _Fields()
+
+    def question(self, query: str) -> str:
+        name, args = split_query(query)
+        template = self.templates.get(name, self.templates.get("default", "{query}?"))
+        words = [self.words.get(a, a) for a in args]
+        try:
+            return self._format.format(template, name, *words, query=query, **self.fields)
+        except (ValueError, IndexError) as err:
+            raise SagatError(f"{self.path}: the question of {name!r} does not format: {err}") from None
+
+
+# --------------------------------------------------------------------------- one drive (a Dask task)
+
+
+def _time_key(t: float) -> float:
+    return round(float(t), TIME_DIGITS)
+
+
+def _probe(d: dict) -> dict:
+    """What a freeze keeps of an assessment: the SAGAT answers and the scores (l1, l2, l3, ...)."""
+    aw = d.get("awareness") or {}
+    levels = aw.get("levels") or []
+    return {"frame": d.get("frame"), "t": d.get("t"), "sagat": list(d.get("sagat") or []),
+            "scores": {k: aw.get(k) for k in levels}}
+
+
+def freeze_drive(path: str, name: str, consts: dict[str, int] | None = None,
+                 times: Iterable[float] | None = None, defaults: bool = True) -> dict:
+    """Assess one recording and return its freezes (one Dask task; never raises for a bad drive).
+
+    Default freezes (``defaults``), found from the assessment whatever the ego car's id: the frame
+    of each world event ``takeover_request_start`` (reason ``tor``) and ``takeover_manual``
+    (``takeover``), and for each lane change of the ego car (``world.ego_lane_change``) the frame
+    before it (``lane_change``: the driver is about to change lanes, the ego car still on its
+    lane). ``times``: the frame nearest each time (seconds; reason ``at``), keyed by the time as
+    asked, so answers join on it exactly."""
+    from .batch import _assessor
+    from .config import Config
+    from .sources import read_records
+
+    started = time.perf_counter()
+    wanted = sorted({float(t) for t in times or []})
+    nearest: dict[float, tuple[float, dict]] = {}
+    freezes: list[dict] = []
+    previous: dict | None = None
+    frames = 0
+    error = None
+    try:
+        config = Config(consts=dict(consts or {}), language=None)
+        with _assessor(config, str(path)) as assessor:
+            for record in read_records(path):
+                a = assessor.feed(record)
+                if a is None:
+                    continue
+                frames += 1
+                d = a.to_dict()
+                probe = _probe(d)
+                world = d.get("world") or {}
+                if defaults:
+                    events = world.get("events") or []
+                    for event, reason in (("takeover_request_start", "tor"), ("takeover_manual", "takeover")):
+                        if event in events:
+                            freezes.append({**probe, "reason": reason, "at": _time_key(probe["t"])})
+                    if world.get("ego_lane_change") and previous is not None:
+                        freezes.append({**previous, "reason": "lane_change", "at": _time_key(previous["t"])})
+                for t in wanted:
+                    gap = abs(probe["t"] - t)
+                    if t not in nearest or gap < nearest[t][0]:
+                        nearest[t] = (gap, probe)
+                previous = probe
+                if not defaults and wanted and probe["t"] >= wanted[-1]:
+                    break       # every time asked for is behind: the rest of the drive is not needed
+    except Exception as err:  # noqa: BLE001 - a broken drive is reported, the study goes on
+        error = f"{type(err).__name__}: {str(err).strip() or repr(err)}".splitlines()[0][:500]
+    for t in wanted:
+        if t in nearest:
+            gap, probe = nearest[t]
+            freezes.append({**probe, "reason": "at", "at": _time_key(t), "off_by": round(gap, 6)})
+    return {"drive": name, "path": str(path), "consts": dict(consts or {}), "frames": frames,
+            "freezes": freezes, "error": error, "elapsed": time.perf_counter() - started}
+
+
+def run_freezes(paths: list[Path], names: list[str], grid: list[dict[str, int]],
+                times: dict[str, list[float]] | None = None, *, defaults: bool = True,
+                workers: int | None = None, scheduler: str | None = None,
+                progress: bool = False) -> dict[tuple[int, str], dict]:
+    """freeze_drive for every grid point (a consts dict) and drive, one Dask task each, on a local
+    cluster of `workers` single-threaded processes (or a running scheduler): {(point, drive): result}."""
+    from distributed import as_completed
+
+    from .batch import dask_client
+
+    times = times or {}
+    results: dict[tuple[int, str], dict] = {}
+    token = uuid.uuid4().hex[:8]
+    with dask_client(workers, scheduler) as client:
+        futures = {}
+        for k, consts in enumerate(grid):
+            for path, name in zip(paths, names):
+                fut = client.submit(freeze_drive, str(path), name, consts, times.get(name), defaults,
+                                    key=f"sagat-{k}-{name}-{token}", pure=False)
+                futures[fut] = (k, name, str(path))
+        done = 0
+        for fut in as_completed(futures):
+            k, name, path = futures[fut]
+            try:
+                results[(k, name)] = fut.result()
+            except Exception as err:  # noqa: BLE001 - e.g. a worker died
+                results[(k, name)] = {"drive": name, "path": path, "consts": grid[k], "frames": 0,
+                                      "freezes": [], "error": f"{type(err).__name__}: {err}"}
+            fut.release()
+            done += 1
+            if progress:
+                print(f"\rsagat: {done}/{len(futures)} drive assessments", end="", file=sys.stderr, flush=True)
+        if progress:
+            print(file=sys.stderr)
+    return results
+
+
+def recordings(inputs: Iterable[str | os.PathLike]) -> tuple[list[Path], list[str]]:
+    """The recordings (a directory stands for the recordings in it) and their drive names, as
+    situ batch names them."""
+    from .batch import discover_inputs, drive_names
+
+    paths = [p.absolute() for p in discover_inputs(inputs)]
+    if not paths:
+        raise SagatError("no recordings found in the inputs")
+    return paths, drive_names(paths)
+
+
+# --------------------------------------------------------------------------- the query sheet
+
+
+def sheet_rows(results: list[dict], questions: Questions) -> list[dict]:
+    """One row per freeze time and query, sorted by drive, time and query (a time that is the
+    freeze of several moments is asked once)."""
+    rows = []
+    for result in results:
+        seen = set()
+        for freeze in sorted(result["freezes"], key=lambda f: f["at"]):
+            if freeze["at"] in seen:
+                continue
+            seen.add(freeze["at"])
+            for probe in freeze["sagat"]:
+                rows.append({"drive": result["drive"], "t": freeze["at"], "query": probe["query"],
+                             "level": probe["level"], "question": questions.question(probe["query"]),
+                             "truth": probe["truth"], "predicted": probe["predicted"]})
+    rows.sort(key=lambda r: (r["drive"], r["t"], r["query"]))
+    return rows
+
+
+def write_csv(path: str | os.PathLike, rows: list[dict], columns: list[str]) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="", encoding="utf-8") as f:
+        writer = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({c: _csv_value(row.get(c)) for c in columns})
+
+
+def _csv_value(v: Any) -> Any:
+    if v is None:
+        return ""
+    if isinstance(v, float):
+        return "" if math.isnan(v) else round(v, 6)
+    return v
+
+
+def plan(inputs: Iterable[str | os.PathLike], out: str | os.PathLike, *, at: Iterable[float] = (),
+         consts: dict[str, int] | None = None, defaults: bool = True, language: str = "en",
+         workers: int | None = None, scheduler: str | None = None, progress: bool = False) -> dict:
+    """Write the query sheet of the recordings; return {"rows", "drives", "errors"}."""
+    questions = Questions(language, consts=consts)
+    paths, names = recordings(inputs)
+    times = {name: sorted(set(at)) for name in names} if at else {}
+    found = run_freezes(paths, names, [dict(consts or {})], times, defaults=defaults, workers=workers,
+                        scheduler=scheduler, progress=progress)
+    results = [found[(0, name)] for name in names]
+    rows = sheet_rows(results, questions)
+    write_csv(out, rows, SHEET_COLUMNS)
+    return {"rows": rows, "drives": results, "errors": {r["drive"]: r["error"] for r in results if r["error"]}}
+
+
+# --------------------------------------------------------------------------- answers and scores
+
+
+def _answered(inputs: Iterable[str | os.PathLike], answers: list[dict]) -> tuple[list[Path], list[str], list[str]]:
+    """The recordings that the answers name (only those are assessed), their names, and the drives
+    the answers name that are no recording of the inputs."""
+    paths, names = recordings(inputs)
+    asked = {a["drive"] for a in answers}
+    keep = [(p, n) for p, n in zip(paths, names) if n in asked]
+    if not keep:
+        raise SagatError(f"the answers name no drive of the recordings (answers: {', '.join(sorted(asked)) or 'none'}; "
+                         f"recordings: {', '.join(names)})")
+    return [p for p, _ in keep], [n for _, n in keep], sorted(asked - set(names))
+
+
+def read_answers(path: str | os.PathLike) -> list[dict]:
+    """The participants' answers (participant,drive,t,query,answer); t in seconds."""
+    with Path(path).open(newline="", encoding="utf-8-sig") as f:
+        reader = csv.DictReader(f)
+        missing = [c for c in ANSWER_COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            raise SagatError(f"{path}: the answers need the columns {','.join(ANSWER_COLUMNS)} "
+                             f"(missing: {', '.join(missing)})")
+        rows = []
+        for number, row in enumerate(reader, 2):
+            try:
+                t = float(row["t"])
+            except (TypeError, ValueError):
+                raise SagatError(f"{path}:{number}: t must be a time in seconds, got {row['t']!r}") from None
+            rows.append({"participant": (row["participant"] or "").strip(), "drive": (row["drive"] or "").strip(),
+                         "t": _time_key(t), "query": normal_answer(row["query"]), "answer": normal_answer(row["answer"])})
+    return rows
+
+
+def answer_times(answers: list[dict]) -> dict[str, list[float]]:
+    """The freeze times the answers need, per drive."""
+    times: dict[str, set[float]] = defaultdict(set)
+    for a in answers:
+        times[a["drive"]].add(a["t"])
+    return {d: sorted(ts) for d, ts in times.items()}
+
+
+@dataclass
+class Item:
+    """One answer joined with situ's truth and prediction at its freeze."""
+    participant: str
+    drive: str
+    t: float
+    query: str
+    level: int
+    answer: str
+    truth: str
+    predicted: str
+    scores: dict
+
+
+def join(answers: list[dict], results: list[dict]) -> tuple[list[Item], list[dict]]:
+    """The answers joined with the freezes of the drives (by drive, time and query); the answers
+    that match no query of the assessment are returned apart (second value)."""
+    probes: dict[tuple[str, float], dict] = {}
+    for result in results:
+        for freeze in result["freezes"]:
+            probes.setdefault((result["drive"], freeze["at"]), freeze)
+    items, unmatched = [], []
+    for a in answers:
+        freeze = probes.get((a["drive"], a["t"]))
+        probe = None
+        if freeze is not None:
+            probe = next((p for p in freeze["sagat"] if normal_answer(p["query"]) == a["query"]), None)
+        if probe is None:
+            unmatched.append(a)
+            continue
+        items.append(Item(a["participant"], a["drive"], a["t"], a["query"], int(probe["level"]), a["answer"],
+                          normal_answer(probe["truth"]), normal_answer(probe["predicted"]), freeze["scores"]))
+    return items, unmatched
+
+
+def kappa(pairs: list[tuple[str, str, str]]) -> float | None:
+    """Cohen's kappa of (kind, rater A, rater B) answers, the chance agreement taken within each
+    query kind (answers to different kinds of questions never agree by chance; with one kind this
+    is Cohen's kappa). None when undefined (chance agreement 1)."""
+    n = len(pairs)
+    if not n:
+        return None
+    observed = sum(a == b for _, a, b in pairs) / n
+    by_kind: dict[str, list[tuple[str, str]]] = defaultdict(list)
+    for kind, a, b in pairs:
+        by_kind[kind].append((a, b))
+    chance = 0.0
+    for group in by_kind.values():
+        m = len(group)
+        ca, cb = Counter(a for a, _ in group), Counter(b for _, b in group)
+        chance += m / n * sum(ca[c] * cb[c] for c in ca) / (m * m)
+    if chance >= 1.0 - 1e-12:
+        return None
+    return (observed - chance) / (1.0 - chance)
+
+
+def _share(xs: list[bool]) -> float | None:
+    return sum(xs) / len(xs) if xs else None
+
+
+def metrics(items: list[Item]) -> dict:
+    """n, sagat_score, agreement, kappa, error precision/recall and the knows-everything baseline."""
+    n = len(items)
+    truth_ok = [i.answer == i.truth for i in items]
+    agree = [i.answer == i.predicted for i in items]
+    err_actual = [i.answer != i.truth for i in items]
+    err_pred = [i.predicted != i.truth for i in items]
+    tp = sum(a and p for a, p in zip(err_actual, err_pred))
+    predicted_errors, actual_errors = sum(err_pred), sum(err_actual)
+    return {
+        "n": n,
+        "sagat_score": _share(truth_ok),
+        "agreement": _share(agree),
+        "kappa": kappa([(query_kind(i.query), i.predicted, i.answer) for i in items]),
+        "error_precision": tp / predicted_errors if predicted_errors else None,
+        "error_recall": tp / actual_errors if actual_errors else None,
+        "baseline_agreement": _share(truth_ok),
+        "baseline_kappa": kappa([(query_kind(i.query), i.truth, i.answer) for i in items]),
+    }
+
+
+def pearson(xs: list[float], ys: list[float]) -> float | None:
+    pts = [(x, y) for x, y in zip(xs, ys) if x is not None and y is not None]
+    if len(pts) < 3:
+        return None
+    mx = sum(x for x, _ in pts) / len(pts)
+    my = sum(y for _, y in pts) / len(pts)
+    sxx = sum((x - mx) ** 2 for x, _ in pts)
+    syy = sum((y - my) ** 2 for _, y in pts)
+    if sxx <= 0 or syy <= 0:
+        return None
+    return sum((x - mx) * (y - my) for x, y in pts) / math.sqrt(sxx * syy)
+
+
+def freeze_rows(items: list[Item]) -> list[dict]:
+    """Per participant, freeze and level: the participant's score there and situ's (l<level>)."""
+    groups: dict[tuple[str, str, float, int], list[Item]] = defaultdict(list)
+    for i in items:
+        groups[(i.participant, i.drive, i.t, i.level)].append(i)
+    rows = []
+    for (participant, drive, t, level), group in sorted(groups.items()):
+        rows.append({"participant": participant, "drive": drive, "t": t, "level": level, "n": len(group),
+                     "sagat_score": _share([i.answer == i.truth for i in group]),
+                     "agreement": _share([i.answer == i.predicted for i in group]),
+                     "situ_score": group[0].scores.get(f"l{level}")})
+    return rows
+
+
+def summary_rows(items: list[Item]) -> list[dict]:
+    """Per participant (and `all`) and level (and `all`): the metrics, the baseline and the
+    correlation of situ's score of the level with the participant's score at the freezes."""
+    freezes = freeze_rows(items)
+    participants = sorted({i.participant for i in items})
+    levels = sorted({i.level for i in items})
+    rows = []
+    for participant in participants + [ALL]:
+        mine = [i for i in items if participant == ALL or i.participant == participant]
+        for level in levels + [ALL]:
+            chosen = [i for i in mine if level == ALL or i.level == level]
+            if not chosen:
+                continue
+            row = {"participant": participant, "level": level, **metrics(chosen)}
+            if level != ALL:
+                points = [f for f in freezes if f["level"] == level
+                          and (participant == ALL or f["participant"] == participant)]
+                situ = [f["situ_score"] for f in points if f["situ_score"] is not None]
+                row.update(freezes=len(points),
+                           situ_score_mean=sum(situ) / len(situ) if situ else None,
+                           situ_score_r=pearson([f["situ_score"] for f in points], [f["sagat_score"] for f in points]))
+            rows.append(row)
+    return rows
+
+
+def score(inputs: Iterable[str | os.PathLike], answers_path: str | os.PathLike, out: str | os.PathLike, *,
+          consts: dict[str, int] | None = None, freezes_out: str | os.PathLike | None = None,
+          workers: int | None = None, scheduler: str | None = None, progress: bool = False) -> dict:
+    """Score the answers against situ's assessment of the recordings; write the summary CSV."""
+    answers = read_answers(answers_path)
+    paths, names, unknown_drives = _answered(inputs, answers)
+    times = answer_times(answers)
+    found = run_freezes(paths, names, [dict(consts or {})], times, defaults=False, workers=workers,
+                        scheduler=scheduler, progress=progress)
+    results = [found[(0, name)] for name in names]
+    items, unmatched = join(answers, results)
+    rows = summary_rows(items)
+    write_csv(out, rows, SUMMARY_COLUMNS + EXTRA_COLUMNS)
+    if freezes_out:
+        write_csv(freezes_out, freeze_rows(items), FREEZE_COLUMNS)
+    return {"rows": rows, "items": items, "unmatched": unmatched, "unknown_drives": unknown_drives,
+            "errors": {r["drive"]: r["error"] for r in results if r["error"]}}
+
+
+# --------------------------------------------------------------------------- fitting the constants
+
+
+def parse_grid(items: Iterable[str]) -> dict[str, list[int]]:
+    """--grid NAME=V1,V2,... (repeatable) -> {NAME: [V1, V2, ...]}."""
+    grid: dict[str, list[int]] = {}
+    for item in items:
+        name, sep, values = item.partition("=")
+        name = name.strip()
+        try:
+            vals = [int(v) for v in values.split(",") if v.strip()]
+        except ValueError:
+            raise SagatError(f"--grid {item}: expected NAME=INTEGER,INTEGER,...") from None
+        if not sep or not name or not vals:
+            raise SagatError(f"--grid {item}: expected NAME=INTEGER,INTEGER,...")
+        if name in grid:
+            raise SagatError(f"--grid {name} given twice")
+        grid[name] = vals
+    if not grid:
+        raise SagatError("fit needs at least one --grid NAME=V1,V2,...")
+    return grid
+
+
+def grid_points(grid: dict[str, list[int]], fixed: dict[str, int] | None = None) -> list[dict[str, int]]:
+    """Every combination of the grid's values (the first name varies slowest), with the fixed consts."""
+    names = list(grid)
+    return [{**(fixed or {}), **dict(zip(names, combo))} for combo in itertools.product(*(grid[n] for n in names))]
+
+
+def _better(a: dict, b: dict | None) -> bool:
+    """Is fit a better than b: more agreement, ties by kappa (an undefined kappa is the least)."""
+    if b is None:
+        return True
+    ka = a["kappa"] if a["kappa"] is not None else -math.inf
+    kb = b["kappa"] if b["kappa"] is not None else -math.inf
+    return (a["agreement"] or 0.0, ka) > (b["agreement"] or 0.0, kb)
+
+
+def fit_rows(grid: dict[str, list[int]], points: list[dict[str, int]], answers: list[dict],
+             found: dict[tuple[int, str], dict], names: list[str]) -> list[dict]:
+    """One row per participant (and `all`) and grid point: its agreement and kappa, and `best`."""
+    rows = []
+    per_point = []
+    for k, point in enumerate(points):
+        items, _ = join(answers, [found[(k, name)] for name in names])
+        per_point.append(items)
+    participants = sorted({a["participant"] for a in answers})
+    for participant in participants + [ALL]:
+        best_row = None
+        mine = []
+        for k, point in enumerate(points):
+            chosen = [i for i in per_point[k] if participant == ALL or i.participant == participant]
+            m = metrics(chosen)
+            row = {"participant": participant, **{n: point[n] for n in grid}, "n": m["n"],
+                   **{c: m[c] for c in FIT_METRICS}, "best": False}
+            mine.append(row)
+            if m["n"] and _better(row, best_row):
+                best_row = row
+        if best_row is not None:
+            best_row["best"] = True
+        rows.extend(mine)
+    return rows
+
+
+def fit(inputs: Iterable[str | os.PathLike], answers_path: str | os.PathLike, grid: dict[str, list[int]], *,
+        consts: dict[str, int] | None = None, out: str | os.PathLike | None = None,
+        workers: int | None = None, scheduler: str | None = None, progress: bool = False) -> dict:
+    """Grid search: assess the drives at every grid point (Dask, one task per point and drive) and
+    find, per participant and for all, the constants whose prediction agrees most with the
+    answers (ties by kappa). Writes every point's row (with `best`) to `out` if given."""
+    from .config import Config
+    from .kb import UnknownConstant, check_consts
+
+    try:
+        check_consts({name: values[0] for name, values in grid.items()})
+    except UnknownConstant as err:      # named as given: --grid NAME=...
+        raise SagatError(str(err).replace("-c ", "--grid ", 1)) from None
+    answers = read_answers(answers_path)
+    points = grid_points(grid, consts)
+    for point in points:
+        Config(consts=point)        # unknown names fail here, with the close names
+    paths, names, unknown_drives = _answered(inputs, answers)
+    found = run_freezes(paths, names, points, answer_times(answers), defaults=False, workers=workers,
+                        scheduler=scheduler, progress=progress)
+    rows = fit_rows(grid, points, answers, found, names)
+    if out:
+        write_csv(out, rows, ["participant", *grid, "n", *FIT_METRICS, "best"])
+    best = {r["participant"]: r for r in rows if r["best"]}
+    errors = {f"{name}@{k}": r["error"] for (k, name), r in found.items() if r["error"]}
+    return {"rows": rows, "best": best, "points": points, "errors": errors, "unknown_drives": unknown_drives}

@@ -1,0 +1,297 @@
+"""SAGAT freeze probes without people: simulated participants who answer from a memory with known
+parameters (the driver view of situ's own model run with retention_ms=4000, with some slips), and a
+participant who answers at random.
+
+A study of three short synthetic take-overs (situ.synthetic) on a local Dask cluster
+of two workers, 8 s at 4 Hz: `situ sagat plan` at the default freezes and a few more times; the simulated
+participant's answers are the plan's predictions under retention_ms=4000; `situ sagat score` with
+the KB's default constants (retention_ms=8000, a mismatch) and `situ sagat fit` over a grid of
+retention times must find the participant's retention again, and the random participant must
+score at chance.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import random
+
+import clingo
+import pytest
+
+from situ import sagat
+from situ.assessment import drain
+from situ.cli import main
+from situ.reasoner import Model
+from situ.synthetic import takeover_drive, write_drive
+
+SEEDS = (0, 1, 2)
+AT = ["3.0", "4.4", "6.0", "7.0", "7.75"]
+RETENTION = 4000                 # the simulated participant's memory
+GRID = [2000, 4000, 8000]
+SLIPS = 0.1                      # share of the simulated participant's answers that are slips
+
+
+def _read(path) -> list[dict]:
+    with open(path, newline="", encoding="utf-8") as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    root = tmp_path_factory.mktemp("sagat")
+    drives = root / "drives"
+    records = {}
+    for seed in SEEDS:
+        records[f"drive_{seed}"] = takeover_drive(seed=seed, duration=8.0, rate=4.0)
+        write_drive(drives / f"drive_{seed}.jsonl", records[f"drive_{seed}"])
+    sheet = root / "sheet.csv"
+    argv = ["sagat", "plan", str(drives), "--out", str(sheet), "-c", f"retention_ms={RETENTION}",
+            "--workers", "2", "--no-progress"]
+    for t in AT:
+        argv += ["--at", t]
+    assert main(argv) == 0
+    rows = _read(sheet)
+
+    # The participants: "sim" answers what situ predicts a driver with a 4 s memory answers, with
+    # a slip (another answer of that kind of question) in 10% of the questions; "rand" answers at
+    # random among the answers that kind of question gets.
+    rng = random.Random(7)
+    options: dict[str, list[str]] = {}
+    for r in rows:
+        options.setdefault(sagat.query_kind(r["query"]), [])
+        for a in (r["truth"], r["predicted"]):
+            if a not in options[sagat.query_kind(r["query"])]:
+                options[sagat.query_kind(r["query"])].append(a)
+    answers = []
+    for r in rows:
+        kind = options[sagat.query_kind(r["query"])]
+        own = r["predicted"]
+        if rng.random() < SLIPS and len(kind) > 1:
+            own = rng.choice([a for a in kind if a != own])
+        answers.append({"participant": "sim", "drive": r["drive"], "t": r["t"], "query": r["query"], "answer": own})
+        answers.append({"participant": "rand", "drive": r["drive"], "t": r["t"], "query": r["query"],
+                        "answer": rng.choice(kind)})
+    answers_csv = root / "answers.csv"
+    sagat.write_csv(answers_csv, answers, sagat.ANSWER_COLUMNS)
+    return {"root": root, "drives": drives, "records": records, "sheet": sheet, "rows": rows,
+            "answers": answers_csv}
+
+
+@pytest.fixture(scope="module")
+def scored(study):
+    out = study["root"] / "summary.csv"
+    freezes = study["root"] / "freezes.csv"
+    report = study["root"] / "sagat.html"
+    assert main(["sagat", "score", str(study["drives"]), "--answers", str(study["answers"]), "--out", str(out),
+                 "--freezes", str(freezes), "--report", str(report), "--workers", "2", "--no-progress"]) == 0
+    return {"rows": _read(out), "freezes": _read(freezes), "path": out, "report": report}
+
+
+@pytest.fixture(scope="module")
+def fitted(study):
+    out = study["root"] / "fit.csv"
+    grid = "retention_ms=" + ",".join(str(g) for g in GRID)
+    assert main(["sagat", "fit", str(study["drives"]), "--answers", str(study["answers"]), "--grid", grid,
+                 "--out", str(out), "--workers", "2", "--no-progress"]) == 0
+    return _read(out)
+
+
+# --------------------------------------------------------------------------- the sheet
+
+
+def test_the_sheet_has_the_contract_columns_and_a_question_per_query(study):
+    with open(study["sheet"], encoding="utf-8") as f:
+        assert f.readline().strip() == "drive,t,query,level,question,truth,predicted"
+    rows = study["rows"]
+    assert {r["drive"] for r in rows} == {f"drive_{s}" for s in SEEDS}
+    assert {r["level"] for r in rows} == {"1", "2", "3"}
+    for r in rows:
+        assert r["question"] and r["question"] != r["query"] + "?"          # a template of its own
+        assert "{" not in r["question"] and "?" in r["question"]
+        assert r["truth"] and r["predicted"]                                 # both views answer
+    # the constants in the questions are the KB's (with the run's overrides)
+    assert any("within 50 m behind you" in r["question"] for r in rows)
+    assert any("within the next 3 s" in r["question"] for r in rows)
+
+
+def test_default_freezes_are_the_tor_the_take_over_and_the_lane_change(study):
+    times = {}
+    for r in study["rows"]:
+        times.setdefault(r["drive"], set()).add(float(r["t"]))
+    for name, records in study["records"].items():
+        frames = [r for r in records if "t" in r]
+        tor = next(f["t"] for f in frames if f["automation"]["takeover_request"])
+        take = next(f["t"] for f in frames if not f["automation"]["ego_automation_state"])
+        change = next(i for i, f in enumerate(frames) if f["ego"]["current_lane"] != frames[0]["ego"]["current_lane"])
+        expected = {round(tor, 3), round(take, 3), round(frames[change - 1]["t"], 3)} | {float(t) for t in AT}
+        assert times[name] == expected, name
+
+
+# --------------------------------------------------------------------------- scores
+
+
+def _row(rows, participant, level):
+    return next(r for r in rows if r["participant"] == participant and r["level"] == str(level))
+
+
+def test_summary_columns(scored):
+    with open(scored["path"], encoding="utf-8") as f:
+        header = f.readline().strip().split(",")
+    assert header[:8] == ["participant", "level", "n", "sagat_score", "agreement", "kappa",
+                          "error_precision", "error_recall"]
+    assert {"baseline_agreement", "baseline_kappa", "situ_score_r", "situ_score_mean"} <= set(header)
+    assert {(r["participant"], r["level"]) for r in scored["rows"]} >= {
+        (p, lv) for p in ("sim", "rand", "all") for lv in ("1", "2", "3", "all")}
+    assert "SAGAT freeze probes" in scored["report"].read_text(encoding="utf-8")
+
+
+def test_random_answers_score_at_chance(scored):
+    row = _row(scored["rows"], "rand", "all")
+    assert int(row["n"]) > 200
+    assert abs(float(row["kappa"])) < 0.15
+    assert abs(float(row["baseline_kappa"])) < 0.15
+
+
+def test_the_simulated_participant_agrees_with_situ_beyond_the_baseline(scored):
+    sim = _row(scored["rows"], "sim", "all")
+    # even with the wrong retention (the KB's 8 s against the participant's 4 s) situ's driver
+    # view predicts the answers better than "the driver knows everything"
+    assert float(sim["agreement"]) > float(sim["baseline_agreement"])
+    assert float(sim["kappa"]) > float(sim["baseline_kappa"])
+    assert float(sim["kappa"]) > 0.5
+    # the errors situ predicts are made; with its longer memory it misses some the participant makes
+    # (their recall is higher with the participant's own retention: see the fit)
+    assert float(sim["error_precision"]) > 0.7
+    assert float(_row(scored["rows"], "rand", "all")["agreement"]) < float(sim["agreement"])
+
+
+def test_per_freeze_scores_and_the_correlation_with_situ(scored):
+    points = [f for f in scored["freezes"] if f["participant"] == "sim"]
+    assert points and all(f["situ_score"] != "" for f in points if f["level"] in ("1", "2"))
+    # the simulated participant's L1 score follows situ's L1 (both come from the driver view)
+    assert float(_row(scored["rows"], "sim", 1)["situ_score_r"]) > 0.3
+
+
+# --------------------------------------------------------------------------- fit
+
+
+def test_agreement_is_lower_for_mismatched_constants(fitted):
+    sim = {int(r["retention_ms"]): float(r["agreement"]) for r in fitted if r["participant"] == "sim"}
+    assert set(sim) == set(GRID)
+    assert sim[RETENTION] == max(sim.values())
+    assert sim[2000] < sim[RETENTION] and sim[8000] < sim[RETENTION]
+    assert sim[RETENTION] >= 1 - 2 * SLIPS
+    recall = {int(r["retention_ms"]): float(r["error_recall"]) for r in fitted if r["participant"] == "sim"}
+    assert recall[RETENTION] > recall[8000] and recall[RETENTION] > 0.7
+
+
+def test_fit_recovers_the_participants_retention(fitted):
+    best = {r["participant"]: int(r["retention_ms"]) for r in fitted if r["best"] == "True"}
+    assert set(best) == {"sim", "rand", "all"}
+    assert abs(GRID.index(best["sim"]) - GRID.index(RETENTION)) <= 1
+    assert best["sim"] == RETENTION
+
+
+# --------------------------------------------------------------------------- the parts
+
+
+def test_kappa_is_cohens_with_chance_within_each_kind():
+    # Cohen's classic 2x2 example: 20 yes/yes, 5 yes/no, 10 no/yes, 15 no/no: po 0.7, pe 0.5, kappa 0.4
+    pairs = ([("q", "yes", "yes")] * 20 + [("q", "yes", "no")] * 5 + [("q", "no", "yes")] * 10
+             + [("q", "no", "no")] * 15)
+    assert sagat.kappa(pairs) == pytest.approx(0.4)
+    # two kinds: chance agreement per kind (answers to different questions never agree by chance)
+    both = pairs + [("r", "a", "a"), ("r", "b", "b")]
+    po, pe = 37 / 52, (50 / 52) * 0.5 + (2 / 52) * 0.5
+    assert sagat.kappa(both) == pytest.approx((po - pe) / (1 - pe))
+    assert sagat.kappa([("q", "yes", "yes")] * 3) is None          # undefined: chance agreement 1
+    assert sagat.kappa([]) is None
+
+
+def test_metrics_error_precision_and_recall():
+    def item(answer, truth, predicted):
+        return sagat.Item("p", "d", 1.0, "q(left)", 1, answer, truth, predicted, {})
+
+    items = [item("no", "yes", "no"),    # error predicted and made
+             item("yes", "yes", "no"),   # error predicted, not made
+             item("no", "yes", "yes"),   # error made, not predicted
+             item("yes", "yes", "yes")]  # right, as predicted
+    m = sagat.metrics(items)
+    assert m["n"] == 4
+    assert m["sagat_score"] == 0.5 and m["agreement"] == 0.5
+    assert m["error_precision"] == 0.5 and m["error_recall"] == 0.5
+    assert m["baseline_agreement"] == 0.5
+
+
+def test_queries_and_questions():
+    assert sagat.split_query("where(v3)") == ("where", ["v3"])
+    assert sagat.split_query("at_most(-2,between(a,b))") == ("at_most", ["-2", "between(a,b)"])
+    assert sagat.split_query("merge_gap") == ("merge_gap", [])
+    assert sagat.normal_answer(" at(-2, behind) ") == "at(-2,behind)"
+    assert sagat.normal_answer("") == "unknown"
+    questions = sagat.Questions("en", consts={"sagat_behind_cm": 3000})
+    assert "within 30 m behind you on the lane to your left" in questions.question("vehicle_behind_within(left)")
+    assert questions.question("my_new_query(x)") == "my_new_query(x)?"            # the default template
+    with pytest.raises(sagat.SagatError, match="no SAGAT questions"):
+        sagat.Questions("xx")
+    with pytest.raises(sagat.SagatError):
+        sagat.parse_grid(["retention_ms=a,b"])
+    assert sagat.grid_points({"a": [1, 2], "b": [3]}, {"c": 0}) == [{"c": 0, "a": 1, "b": 3}, {"c": 0, "a": 2, "b": 3}]
+
+
+def test_drain_gives_every_query_both_views_or_null():
+    f, n, s = clingo.Function, clingo.Number, clingo.String
+    model = Model(atoms={"sagat": [
+        [f("where", [s("v3")]), n(1), f("world"), f("at", [n(-2), f("behind")])],
+        [f("where", [s("v3")]), n(1), f("driver"), f("unknown")],
+        [f("between", [s("v3")]), n(2), f("world"), n(1)],
+    ]}, assignment={})
+    a = drain(model, 0, 0.0, "ego", {})
+    assert a.to_dict()["sagat"] == [
+        {"query": "between(v3)", "level": 2, "truth": "1", "predicted": None},
+        {"query": "where(v3)", "level": 1, "truth": "at(-2,behind)", "predicted": "unknown"},
+    ]
+
+
+def test_every_query_of_the_handmade_drive_is_answered_in_both_views(handmade_assessments):
+    seen = set()
+    for a in handmade_assessments:
+        probes = a["sagat"]
+        assert [p["query"] for p in probes] == sorted(p["query"] for p in probes)
+        for p in probes:
+            assert p["truth"] is not None and p["predicted"] is not None
+            assert p["level"] in (1, 2, 3)
+            seen.add(sagat.query_kind(p["query"]))
+    assert seen == {"vehicle_behind_within", "where", "merge_gap", "between", "lane_change_possible",
+                    "closest_behind"}
+    json.dumps(handmade_assessments[-1])
+
+
+def test_command_errors_name_the_problem(tmp_path, capsys):
+    drive = write_drive(tmp_path / "d.jsonl", takeover_drive(seed=0, duration=1.0, rate=2.0))
+    bad = tmp_path / "bad.csv"
+    bad.write_text("participant,drive,query,answer\np,d,where(v1),unknown\n", encoding="utf-8")
+    assert main(["sagat", "score", str(drive), "--answers", str(bad), "--out", str(tmp_path / "s.csv")]) == 2
+    assert "missing: t" in capsys.readouterr().err
+    good = tmp_path / "answers.csv"
+    good.write_text("participant,drive,t,query,answer\np,d,0.5,where(v1),unknown\n", encoding="utf-8")
+    assert main(["sagat", "fit", str(drive), "--answers", str(good), "--grid", "retentio_ms=1,2"]) == 2
+    assert "--grid retentio_ms: the knowledge base has no #const retentio_ms; did you mean retention_ms?" \
+        in capsys.readouterr().err
+    with pytest.raises(SystemExit, match="expected NAME=INTEGER"):      # as situ run and situ batch
+        main(["sagat", "score", str(drive), "--answers", str(good), "--out", str(tmp_path / "s.csv"),
+              "-c", "retention_ms=x"])
+
+
+def test_situ_report_shows_the_sagat_section(study, scored, tmp_path):
+    from situ import batch
+
+    out = tmp_path / "results"
+    drive = sorted(study["drives"].glob("*.jsonl"))[0]
+    batch.write_summary(batch.assess_drive(str(drive), "d", str(out))["rows"], out)
+    html = tmp_path / "report.html"
+    assert main(["report", str(out), "--out", str(html), "--sagat", str(scored["path"])]) == 0
+    text = html.read_text(encoding="utf-8")
+    assert "<h2>SAGAT freeze probes</h2>" in text and "sagat_score" in text
+    assert main(["report", str(out), "--out", str(html), "--sagat", str(tmp_path / "none.csv")]) == 2
