@@ -1,0 +1,73 @@
+% The vehicle ahead of a believed gap has cut in on the ego lane, unseen.
+% Frame 60 at t = 6000 ms, after the take-over (curr_task(change_lane) in both views);
+% the ego car is on -2 at station 10000, 25 m/s; the left lane is -1.
+% The driver knows "a" on -1 (4000, fixated in the last frame) and "b", last fixated at
+% 3000 ms on -1 and believed there at 14000; b changed to -2 at 4000 ms (carried
+% last_lane_change(b) = lc(-1,-2,4000)) and is 40 m ahead of the ego car.
+% Projection: reach 16150..18400 (10000 + 2500 x 3 = 17500 at constant speed, - 1350
+% braking at 300 cm/s^2, + 900 accelerating at 200 cm/s^2); clearance to a car at
+% 2500 cm/s ahead or behind 225 + 240 + 200 + 2500 = 3165. a is projected to 11500.
+% - The driver believes gap(a,b) possible: at least max(11500 + 3165, 16150) = 16150,
+%   at most min(14000 + 7500 - 3165, 18400) = 18335. In the world b, a vehicle that
+%   bounds it, is on lane -2: impossible_lane_change, cause vehicle_elsewhere with
+%   vehicle = "b", lane = -2 (b's lane in the world, the view that lacks the change).
+% - The world has ahead(a) (a is the frontmost on -1): at least 16150, at most 18400,
+%   possible. The driver believes b ahead of a on -1, so nothing is free ahead of a:
+%   missed_lane_change, cause location_taken with vehicle = "b", believed = stale (b is
+%   still sensed, elsewhere).
+% - The phantom gap(a,b): vehicle_left, vehicle = "b", to = -2, t = ms(4000).
+% - b: changed_lane_unseen from -1 to -2 at ms(4000) (after the last fixation ms(3000));
+%   rear bumper 13775 >= the ego's front 10240: ahead, side same.
+% The lane changes are from -2 to -1: direction left.
+now(60). step(59,60). clock(60,6000). clock(59,5900).
+lane(-1). lane(-2).
+ego("ego"). entity("ego","car"). dimension("ego",480,190).
+entity("a","car"). dimension("a",450,180).
+entity("b","car"). dimension("b",450,180).
+automation_state(false,60). takeover_request(true,60). audio(false,60).
+was(W,automation,false,60) :- view(W).
+was(W,takeover_request,true,60) :- view(W).
+was(W,curr_task(change_lane),true,60) :- view(W).
+was(W,on_lane("ego",-2),true,60) :- view(W).
+was(W,on_lane("a",-1),true,60) :- view(W).
+was(driver,known("a"),true,60). was(driver,perceived("a"),true,60).
+was(driver,last_sensed("a"),5900,60). was(driver,last_fixation("a"),5900,60).
+was(world,on_lane("b",-2),true,60). was(world,last_lane_change("b"),lc(-1,-2,4000),60).
+was(driver,on_lane("b",-1),true,60).
+was(driver,known("b"),true,60). was(driver,perceived("b"),true,60).
+was(driver,last_sensed("b"),3000,60). was(driver,last_fixation("b"),3000,60).
+sensed("ego",-2,10000,-480,2500,60).
+sensed("a",-1,4000,-160,2500,60). fixation("a",0,60).
+sensed("b",-2,14000,-480,2500,60). fixation("b",0,60).
+predicted("a",-1,4000,-160,2500,60). predicted("b",-1,14000,-160,2500,60).
+row_first(-1,r("a",predicted),60). row_next(-1,r("a",predicted),r("a",sensed),60).
+row_next(-1,r("a",sensed),r("b",predicted),60).
+row_first(-2,r("ego",sensed),60). row_next(-2,r("ego",sensed),r("b",sensed),60).
+% must: possible(driver,change_lane("ego",-2,-1,gap("a","b")),60)
+% must: possible(world,change_lane("ego",-2,-1,ahead("a")),60)
+% must: because(impossible_lane_change,change_lane(-2,-1,gap("a","b")),vehicle_elsewhere,60)
+% must: because(missed_lane_change,change_lane(-2,-1,ahead("a")),location_taken,60)
+% must: because(phantom_gap,gap("a","b"),vehicle_left,60)
+% must: because(wrong_lane,"b",changed_lane_unseen,60)
+% exact: because/4
+% must: detail(impossible_lane_change,change_lane(-2,-1,gap("a","b")),vehicle_elsewhere,vehicle,"b",60)
+% must: detail(impossible_lane_change,change_lane(-2,-1,gap("a","b")),vehicle_elsewhere,lane,-2,60)
+% must: detail(impossible_lane_change,change_lane(-2,-1,gap("a","b")),vehicle_elsewhere,from_lane,-2,60)
+% must: detail(impossible_lane_change,change_lane(-2,-1,gap("a","b")),vehicle_elsewhere,to_lane,-1,60)
+% must: detail(impossible_lane_change,change_lane(-2,-1,gap("a","b")),vehicle_elsewhere,direction,left,60)
+% must: detail(missed_lane_change,change_lane(-2,-1,ahead("a")),location_taken,vehicle,"b",60)
+% must: detail(missed_lane_change,change_lane(-2,-1,ahead("a")),location_taken,believed,stale,60)
+% must: detail(missed_lane_change,change_lane(-2,-1,ahead("a")),location_taken,from_lane,-2,60)
+% must: detail(missed_lane_change,change_lane(-2,-1,ahead("a")),location_taken,to_lane,-1,60)
+% must: detail(missed_lane_change,change_lane(-2,-1,ahead("a")),location_taken,direction,left,60)
+% must: detail(phantom_gap,gap("a","b"),vehicle_left,vehicle,"b",60)
+% must: detail(phantom_gap,gap("a","b"),vehicle_left,to,-2,60)
+% must: detail(phantom_gap,gap("a","b"),vehicle_left,t,ms(4000),60)
+% must: detail(wrong_lane,"b",changed_lane_unseen,from,-1,60)
+% must: detail(wrong_lane,"b",changed_lane_unseen,to,-2,60)
+% must: detail(wrong_lane,"b",changed_lane_unseen,t,ms(4000),60)
+% must: detail(wrong_lane,"b",changed_lane_unseen,last_fixation,ms(3000),60)
+% must: detail(wrong_lane,"b",changed_lane_unseen,type,"car",60)
+% must: detail(wrong_lane,"b",changed_lane_unseen,side,same,60)
+% must: detail(wrong_lane,"b",changed_lane_unseen,position,ahead,60)
+% exact: detail/6
