@@ -276,8 +276,12 @@ def parse_road(record: dict, *, source: str = "<input>") -> Road:
     check = _Checker(source, None)
     check.obj(record, "", {"road"})
     if isinstance(record["road"], dict) and "map" in record["road"]:
-        check.fail("road.map", "input in map coordinates is not supported yet: give road-aligned "
-                               "positions and the lanes (docs/FORMATS.md)")
+        # Frames in map coordinates are projected at the source (situ.sources.maps), which replaces
+        # this line by the road line of the ego car's route: a map line that gets here was not.
+        check.fail("road.map", "parse_road and the Assessor take road-aligned records only: input in map "
+                               "coordinates is not supported yet here; read the recording with "
+                               "situ.sources.read_records (as `situ run` does), which projects it onto the "
+                               "map's lanes (docs/FORMATS.md)")
     road = check.obj(record["road"], "road", set(), {"lanes", "lane_ends"})
     lanes = None
     if "lanes" in road:

@@ -1,4 +1,5 @@
-"""Sources of records (docs/FORMATS.md dicts): JSON-lines files, ROS bags, the SUMO simulator.
+"""Sources of records (docs/FORMATS.md dicts): JSON-lines files, ROS bags, the SUMO simulator, and
+JSON-lines recordings in map coordinates (projected onto the ego car's route: sources/maps.py).
 
 Also what a file holds, for the commands that tell a user they gave one command another's file:
 input recordings (a road line and frames: `situ run`, `situ facts`, `situ batch`) and assessments
@@ -20,6 +21,10 @@ def read_records(path: str | Path) -> Iterator[dict]:
     """The records of a recording, whatever its kind (chosen by its name)."""
     p = Path(path)
     name = p.name.lower()
+    if p.is_file() and not name.endswith((".bag", ".mcap", ".db3")):
+        from .maps import map_of, read_map_records
+        if map_of(p) is not None:      # a road line naming a map: positions in map coordinates
+            return read_map_records(p)
     if name.endswith((".jsonl", ".json", ".ndjson")) or name == "-":
         return read_jsonl_records(p)
     if name.endswith((".bag", ".mcap", ".db3")) or (p.is_dir() and (p / "metadata.yaml").exists()):

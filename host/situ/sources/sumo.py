@@ -106,6 +106,7 @@ class SimulationConfig:
     scenario_dir: Path = SCENARIO_DIR
     ego_id: str = "ego"
     decimals: int = 3  # floats in the records are rounded to this many decimals
+    map: Path | None = None  # an OpenDRIVE map or SUMO network: the take-over on it (sim/map_scenario.py)
 
 
 @dataclass
@@ -134,11 +135,22 @@ class SumoSimulation:
         if self.config.step_length <= 0 or self.config.duration <= 0:
             raise ValueError("step length and duration must be positive")
         self.log = SimulationLog()
-        self.net_file = build_network(self.config.scenario_dir)
-        self.layout = RoadLayout.from_net(self.net_file)
+        self.scenario = None
+        if self.config.map is not None:   # a real road: records in map coordinates
+            from ..sim.map_scenario import MapScenario
+
+            self.scenario = MapScenario(self.config.map)
+            self.net_file = self.scenario.net_file
+            self.route_file = self.scenario.route_file
+            self.layout = self.scenario.layout
+        else:
+            self.net_file = build_network(self.config.scenario_dir)
+            self.route_file = Path(self.config.scenario_dir) / ROUTE_FILE
+            self.layout = RoadLayout.from_net(self.net_file)
         self.driver = DriverModel(self.config.profile, self.config.seed)
         ends = [e["x"] for e in self.layout.lane_ends]
-        # The ODD boundary: the automation cannot drive through the construction site.
+        # The ODD boundary: the automation cannot drive through the construction site (on a map:
+        # the end of the main route).
         self.boundary_x = min(ends) if ends else math.inf
 
     # -- running ---------------------------------------------------------------------------
@@ -148,7 +160,7 @@ class SumoSimulation:
         return [
             "sumo",
             "--net-file", str(self.net_file),
-            "--route-files", str(Path(c.scenario_dir) / ROUTE_FILE),
+            "--route-files", str(self.route_file),
             "--step-length", repr(float(c.step_length)),
             "--lanechange.duration", repr(float(c.lane_change_duration)),
             "--seed", str(int(c.traffic_seed)),
@@ -178,6 +190,8 @@ class SumoSimulation:
             tc = ls.constants
             variables = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION,
                          tc.VAR_LANE_ID, tc.VAR_SIGNALS]
+            if self.scenario is not None:
+                variables.append(tc.VAR_LANEPOSITION_LAT)
             static: dict[str, tuple] = {}
             automation = True
             tor_step: int | None = None
@@ -208,7 +222,13 @@ class SumoSimulation:
                     start_lane = ego["lane"]
 
                 # the automation and the take-over
-                dist = self.boundary_x - ego["front"]
+                if self.scenario is None:
+                    dist = self.boundary_x - ego["front"]
+                else:   # along the route to its end
+                    last = self.scenario.route_edges[-1]
+                    dist = ls.vehicle.getDrivingDistance(c.ego_id, last, self.scenario.network.net.getEdge(last).getLength())
+                    dist = dist if dist >= 0 else 0.0
+                    ego["lat"] = results[c.ego_id].get(tc.VAR_LANEPOSITION_LAT, 0.0)
                 budget = dist / max(ego["speed"], 0.1) if dist > 0 else 0.0
                 if automation and tor_step is None and budget <= c.tor_budget:
                     tor_step = step
@@ -219,7 +239,8 @@ class SumoSimulation:
                                   if math.hypot(s["x"] - ego["x"], s["y"] - ego["y"]) <= c.sensor_range))
                 pose = EgoPose(x=ego["x"], y=ego["y"], yaw=ego["yaw"], lane=ego["lane"],
                                length=ego["length"], width=ego["width"],
-                               left_lane_exists=(ego["lane"] + 1) in self.layout.lanes)
+                               left_lane_exists=((ego["lane"] + 1) in self.layout.lanes if self.scenario is None
+                                                 else self.layout.left_lane_exists(ego["sumo_lane"])))
                 objects = [SceneObject(id=vid, x=states[vid]["x"], y=states[vid]["y"], lane=states[vid]["lane"],
                                        length=states[vid]["length"], width=states[vid]["width"],
                                        height=states[vid]["height"], type=states[vid]["type"])
@@ -265,6 +286,8 @@ class SumoSimulation:
         """The ego has reached the centre of its new lane."""
         if self.log.lane_change is None:
             return False
+        if self.scenario is not None:
+            return abs(ego.get("lat", 0.0)) < 0.2
         centre = -(self.layout.lanes.index(ego["lane"]) + 0.5) * self.layout.lane_width
         return abs(ego["y"] - centre) < 0.2
 
