@@ -28,11 +28,19 @@ the drive. Per episode (times in seconds after the TOR):
   the same location too; ``lane_change_in_driver_projection``: in the driver's view).
 
 A drive without a TOR gives one row whose window is the whole drive.
+
+A parameter sweep (``sweep={"fixation_threshold": [50, 60, 70], "retention_ms": [4000, 8000]}``)
+assesses every drive under every combination of the KB #const values (one task per drive and
+setting): the rows get a ``setting`` column (``fixation_threshold=50,retention_ms=4000``) and one
+``c_<name>`` column per swept constant, and the per-frame files go to
+``DIR/drives/<setting>/<name>.jsonl``.
 """
 
 from __future__ import annotations
 
 import contextlib
+import dataclasses
+import itertools
 import json
 import os
 import re
@@ -288,7 +296,24 @@ def summary_columns(rows: list[dict]) -> tuple[list[str], list[str], list[str]]:
     levels = sorted({c[:-4] for c in seen if c.endswith("_min") and f"{c[:-4]}_mean" in seen})
     score_columns = [f"{level}_{stat}" for level in levels for stat in ("min", "mean")]
     kind_columns = sorted(c for c in seen if c.startswith("div_"))
-    return BASE_COLUMNS + score_columns + kind_columns, score_columns, kind_columns
+    base = BASE_COLUMNS
+    sweep = sweep_columns(rows)
+    if sweep:  # a sweep: the setting and its constants right after the drive
+        base = BASE_COLUMNS[:1] + sweep + BASE_COLUMNS[1:]
+    return base + score_columns + kind_columns, score_columns, kind_columns
+
+
+def sweep_columns(rows: list[dict]) -> list[str]:
+    """``setting`` and the ``c_<name>`` columns of a sweep's rows in the sweep's order ([] for a
+    batch without a sweep)."""
+    names: dict[str, None] = {}
+    for row in rows:
+        for c in row:
+            if c.startswith("c_"):
+                names.setdefault(c)
+    if not names and not any("setting" in row for row in rows):
+        return []
+    return ["setting", *names]
 
 
 def summary_frame(rows: list[dict]):
@@ -296,16 +321,19 @@ def summary_frame(rows: list[dict]):
     import pandas as pd
 
     columns, _, kind_columns = summary_columns(rows)
+    sweep = sweep_columns(rows)
+    const_columns = [c for c in sweep if c.startswith("c_")]
+    str_columns = _STR_COLUMNS + [c for c in sweep if c == "setting"]
     filled = [{**{k: (0 if row.get("status") == "ok" else None) for k in kind_columns}, **row} for row in rows]
     df = pd.DataFrame(filled, columns=columns)
-    for c in _INT_COLUMNS + kind_columns:
+    for c in _INT_COLUMNS + kind_columns + const_columns:
         df[c] = df[c].astype("Int64")
     for c in _BOOL_COLUMNS:
         df[c] = df[c].astype("boolean")
-    for c in _STR_COLUMNS:
+    for c in str_columns:
         df[c] = df[c].astype("string")
     for c in columns:
-        if c not in _INT_COLUMNS + kind_columns + _BOOL_COLUMNS + _STR_COLUMNS:
+        if c not in _INT_COLUMNS + kind_columns + const_columns + _BOOL_COLUMNS + str_columns:
             df[c] = df[c].astype("float64")
     return df
 
@@ -318,6 +346,64 @@ def write_summary(rows: list[dict], out_dir: str | os.PathLike):
     df.to_parquet(out / "summary.parquet", index=False)
     df.to_csv(out / "summary.csv", index=False)
     return df
+
+
+# --------------------------------------------------------------------------- parameter sweeps
+
+
+def parse_sweep(items: Iterable[str]) -> dict[str, list[int]]:
+    """``["fixation_threshold=50,60,70", "retention_ms=4000,8000"]`` -> {name: [values]} (in the
+    order given; a name given twice is an error). The names must be #consts of the KB
+    (situ.kb.UnknownConstant, a ValueError, names the close ones)."""
+    sweep: dict[str, list[int]] = {}
+    for item in items:
+        name, sep, values = item.partition("=")
+        name = name.strip()
+        try:
+            vals = [int(v) for v in values.split(",") if v.strip()]
+        except ValueError:
+            vals = []
+        if not sep or not name or not vals:
+            raise ValueError(f"--sweep {item}: expected NAME=V1,V2,... (integers)")
+        if name in sweep:
+            raise ValueError(f"--sweep {name} given twice")
+        if len(set(vals)) != len(vals):
+            raise ValueError(f"--sweep {item}: a value is repeated")
+        sweep[name] = vals
+    from situ.kb import check_consts
+
+    check_consts({name: vals[0] for name, vals in sweep.items()})
+    return sweep
+
+
+def sweep_settings(sweep: dict[str, list[int]] | None) -> list[dict[str, int]]:
+    """Every combination of the swept values (the last name varies fastest); [{}] without a sweep."""
+    if not sweep:
+        return [{}]
+    names = list(sweep)
+    return [dict(zip(names, combo)) for combo in itertools.product(*(sweep[n] for n in names))]
+
+
+def setting_name(setting: dict[str, int]) -> str:
+    """``fixation_threshold=50,retention_ms=4000``: the setting's column value and directory name."""
+    return ",".join(f"{k}={v}" for k, v in setting.items())
+
+
+def _with_setting(config: Any, setting: dict[str, int] | None):
+    if not setting:
+        return config
+    from situ.config import Config
+
+    config = config if config is not None else Config()
+    return dataclasses.replace(config, consts={**config.consts, **setting})
+
+
+def _mark_setting(row: dict, setting: dict[str, int] | None) -> dict:
+    if setting:
+        row["setting"] = setting_name(setting)
+        for k, v in setting.items():
+            row[f"c_{k}"] = v
+    return row
 
 
 # --------------------------------------------------------------------------- one drive (a Dask task)
@@ -343,41 +429,69 @@ def assess_drive(
     name: str,
     out_dir: str,
     config: Any = None,
+    setting: dict[str, int] | None = None,
 ) -> dict:
-    """Assess one recording; write DIR/drives/<name>.jsonl; return its summary rows.
+    """Assess one recording; write DIR/drives/<name>.jsonl (DIR/drives/<setting>/<name>.jsonl for a
+    sweep's setting, whose constants override the config's); return its summary rows.
 
     Never raises for a bad drive: the error becomes the drive's row. The per-frame file is written
-    as <name>.jsonl.partial and renamed when the drive is complete, so DIR/drives/*.jsonl holds only
-    complete drives (a failed drive leaves its .partial for inspection)."""
+    under a name of its own per attempt (.<name>.jsonl.<pid>-<id>.tmp) and renamed when the drive
+    is complete, so DIR/drives/*.jsonl holds only complete drives, whole from one attempt, even
+    when Dask runs the task again after a worker died (or twice at once); a failed drive leaves
+    <name>.jsonl.partial for inspection."""
     started = time.perf_counter()
+    started_wall = time.time()
     drives = Path(out_dir) / "drives"
+    if setting:
+        drives = drives / setting_name(setting)
     drives.mkdir(parents=True, exist_ok=True)
     final = drives / f"{name}.jsonl"
     partial = drives / f"{name}.jsonl.partial"
+    attempt = drives / f".{name}.jsonl.{os.getpid()}-{uuid.uuid4().hex[:8]}.tmp"
     final.unlink(missing_ok=True)
+    partial.unlink(missing_ok=True)
+    config = _with_setting(config, setting)
     digests: list[dict] = []
     try:
-        with _assessor(config, str(path)) as assessor, partial.open("w", encoding="utf-8") as out:
-            for record in read_records(path):
-                a = assessor.feed(record)
-                if a is None:
-                    continue
-                d = a.to_dict()
-                out.write(a.to_json() + "\n")
-                digests.append(digest(record, d))
-        rows = summarise(digests)
-        partial.replace(final)
-    except Exception as err:  # noqa: BLE001 - a failed drive is a row, not a failed study
-        rows = [error_row(name, str(path), _error_text(err), frames=len(digests))]
+        try:
+            with _assessor(config, str(path)) as assessor, attempt.open("w", encoding="utf-8") as out:
+                for record in read_records(path):
+                    a = assessor.feed(record)
+                    if a is None:
+                        continue
+                    d = a.to_dict()
+                    out.write(a.to_json() + "\n")
+                    digests.append(digest(record, d))
+            rows = summarise(digests)
+            os.replace(attempt, final)
+        except Exception as err:  # noqa: BLE001 - a failed drive is a row, not a failed study
+            rows = [error_row(name, str(path), _error_text(err), frames=len(digests))]
+            with contextlib.suppress(OSError):
+                os.replace(attempt, partial)
+    finally:
+        with contextlib.suppress(OSError):
+            attempt.unlink(missing_ok=True)
+    _remove_stale_attempts(drives, name, started_wall)
     for row in rows:
         row["drive"], row["path"] = name, str(path)
+        _mark_setting(row, setting)
     return {
         "drive": name,
+        "setting": setting_name(setting) if setting else None,
         "rows": rows,
         "frames": len(digests),
         "elapsed": time.perf_counter() - started,
         "pid": os.getpid(),
     }
+
+
+def _remove_stale_attempts(drives: Path, name: str, before: float) -> None:
+    """Remove what earlier attempts at this drive left (a worker killed mid-drive); an attempt
+    still writing (a file touched since this one started) is left alone."""
+    for p in drives.glob(f".{name}.jsonl.*.tmp"):
+        with contextlib.suppress(OSError):
+            if p.stat().st_mtime < before:
+                p.unlink()
 
 
 def _error_text(err: BaseException) -> str:
@@ -439,28 +553,33 @@ def run_on_client(
     *,
     config: Any = None,
     progress: bool = True,
+    settings: list[dict[str, int]] | None = None,
 ) -> list[dict]:
-    """Submit one task per drive to `client`; return the drives' results in input order."""
+    """Submit one task per drive (per drive and setting for a sweep) to `client`; return the
+    results in input order (setting by setting)."""
     from distributed import as_completed
 
     token = uuid.uuid4().hex[:8]
-    futures = {
-        client.submit(
-            assess_drive, str(p), name, str(out_dir), config,
-            key=f"assess-{name}-{token}", pure=False,
-        ): (str(p), name)
-        for p, name in zip(paths, names)
-    }
-    results: dict[str, dict] = {}
+    settings = settings or [{}]
+    jobs = [(setting, str(p), name) for setting in settings for p, name in zip(paths, names)]
+    futures = {}
+    for k, (setting, path, name) in enumerate(jobs):
+        label = f"{setting_name(setting)}/{name}" if setting else name
+        fut = client.submit(assess_drive, path, name, str(out_dir), config, setting or None,
+                            key=f"assess-{label}-{token}", pure=False)
+        futures[fut] = k
+    results: dict[int, dict] = {}
     for fut in _progress(as_completed(futures), len(futures), progress):
-        path, name = futures[fut]
+        k = futures[fut]
+        setting, path, name = jobs[k]
         try:
-            results[name] = fut.result()
-        except Exception as err:  # noqa: BLE001 - e.g. a worker died (KilledWorker)
-            results[name] = {"drive": name, "rows": [error_row(name, path, _error_text(err))],
-                             "frames": 0, "elapsed": None, "pid": None}
+            results[k] = fut.result()
+        except Exception as err:  # noqa: BLE001 - e.g. a worker died too often (KilledWorker)
+            results[k] = {"drive": name, "setting": setting_name(setting) if setting else None,
+                          "rows": [_mark_setting(error_row(name, path, _error_text(err)), setting)],
+                          "frames": 0, "elapsed": None, "pid": None}
         fut.release()
-    return [results[name] for name in names]
+    return [results[k] for k in range(len(jobs))]
 
 
 def run_batch(
@@ -471,8 +590,10 @@ def run_batch(
     scheduler: str | None = None,
     config: Any = None,
     progress: bool = True,
+    sweep: dict[str, list[int]] | None = None,
 ):
-    """Assess every recording, write DIR/drives/*.jsonl, DIR/summary.{parquet,csv} and
+    """Assess every recording (under every setting of `sweep`, see parse_sweep), write
+    DIR/drives/*.jsonl (DIR/drives/<setting>/*.jsonl), DIR/summary.{parquet,csv} and
     DIR/batch.json (run metadata and timings); return the summary DataFrame."""
     paths = [p.absolute() for p in discover_inputs(inputs)]
     if not paths:
@@ -485,6 +606,7 @@ def run_batch(
         n_workers = len(client.scheduler_info(n_workers=-1).get("workers", {}))
         results = run_on_client(
             client, paths, names, out, config=config, progress=progress,
+            settings=sweep_settings(sweep),
         )
     wall = time.perf_counter() - started
     df = write_summary([row for r in results for row in r["rows"]], out)
@@ -493,8 +615,9 @@ def run_batch(
         "scheduler": scheduler or "local",
         "workers": n_workers,
         "wall_seconds": round(wall, 3),
+        **({"sweep": sweep, "settings": [setting_name(s) for s in sweep_settings(sweep)]} if sweep else {}),
         "drives": [
-            {"drive": r["drive"], "frames": r["frames"],
+            {"drive": r["drive"], **({"setting": r.get("setting")} if sweep else {}), "frames": r["frames"],
              "seconds": None if r["elapsed"] is None else round(r["elapsed"], 3),
              "status": r["rows"][0]["status"]}
             for r in results

@@ -28,6 +28,10 @@ logged). A message that does not convert or does not validate is logged and skip
 whose ``t`` goes back in time (a restarted simulator or bag) starts a new drive; a repeated ``t``
 is skipped. The message classes are generated at run time from ros/situ_msgs (genpy), so no
 catkin build is needed.
+
+With ``situ ros --live`` the node also serves each road and assessed scene over the Foxglove
+WebSocket protocol (situ.sinks.foxglove_live; the MCAP replay's /scene, /assessment and /tf): the
+worker only hands the frame over, so a slow viewer never delays an assessment.
 """
 
 from __future__ import annotations
@@ -43,6 +47,7 @@ from typing import Any, Callable, Iterable, Mapping
 from situ import rosmsg
 from situ.config import Config
 from situ.kb import UnknownConstant
+from situ.mailbox import LatestSlot  # noqa: F401  (the node's mailbox; also situ.ros_node.LatestSlot)
 
 SCENE_TOPIC = "/situ/scene"
 ROAD_TOPIC = "/situ/road"
@@ -135,38 +140,6 @@ def settings_from_params(
     return config, node, warnings
 
 
-class LatestSlot:
-    """A mailbox holding only the newest item: put() replaces what is there (counted as dropped),
-    take() waits for an item. Never grows, so a slow consumer sees fresh data."""
-
-    def __init__(self) -> None:
-        self._cond = threading.Condition()
-        self._item: Any = None
-        self._full = False
-        self.dropped = 0
-        self.received = 0
-
-    def put(self, item: Any) -> None:
-        with self._cond:
-            if self._full:
-                self.dropped += 1
-            self._item, self._full = item, True
-            self.received += 1
-            self._cond.notify()
-
-    def take(self, timeout: float | None = None) -> tuple[bool, Any]:
-        """(True, item) or (False, None) after ``timeout`` seconds without one."""
-        with self._cond:
-            if not self._full and not self._cond.wait_for(lambda: self._full, timeout):
-                return False, None
-            item, self._item, self._full = self._item, None, False
-            return True, item
-
-    def wake(self) -> None:
-        with self._cond:
-            self._cond.notify_all()
-
-
 class DriveState:
     """The assessing side of the node, without ROS: roads and scene records in, assessments out.
 
@@ -253,9 +226,11 @@ def _private_params(rospy) -> dict[str, Any]:
 
 
 class SituNode:
-    """``situ ros``: see the module docstring. Call :meth:`spin` after rospy.init_node."""
+    """``situ ros``: see the module docstring. Call :meth:`spin` after rospy.init_node. ``live``: a
+    sink (situ.sinks.foxglove_live.FoxgloveLiveSink) that also gets each road and assessed scene."""
 
-    def __init__(self, base_config: Config | None = None, defaults: Mapping[str, Any] | None = None):
+    def __init__(self, base_config: Config | None = None, defaults: Mapping[str, Any] | None = None,
+                 live: Any = None):
         import rospy
         from std_msgs.msg import String
 
@@ -272,6 +247,7 @@ class SituNode:
         self._road_lock = threading.Lock()
         self._pending_road = None
         self.malformed = 0
+        self.live = live
         s = self.settings
         self.pub_assessment = rospy.Publisher(s["assessment_topic"], classes["situ_msgs/Assessment"], queue_size=10)
         self.pub_attention = rospy.Publisher(s["attention_topic"], String, queue_size=10)
@@ -323,6 +299,8 @@ class SituNode:
                 self._report(rospy.loginfo)
         # rospy's logging is closed by now: the summary goes to standard error
         self._report(lambda text: print(text, file=sys.stderr, flush=True))
+        if self.live is not None:
+            self.live.close()
 
     def _report(self, log) -> None:
         st = self.state
@@ -333,10 +311,14 @@ class SituNode:
 
     def _handle_road(self, msg) -> None:
         try:
-            self.state.set_road(rosmsg.road_to_record(msg))
+            record = rosmsg.road_to_record(msg)
+            self.state.set_road(record)
         except ValueError as err:  # FrameError, MessageError
             self.malformed += 1
             self.rospy.logwarn(f"situ: ignoring a malformed road: {err}")
+            return
+        if self.live is not None:
+            self.live.write(record, None)
 
     def _handle_scene(self, msg) -> None:
         rospy = self.rospy
@@ -366,6 +348,8 @@ class SituNode:
         self.pub_attention.publish(data=out.awareness.attention_target)
         if self.pub_json is not None:
             self.pub_json.publish(data=assessment.to_json())
+        if self.live is not None:   # hands over only: the live view never holds up the node
+            self.live.write(record, assessment)
 
 
 def run_node(
@@ -373,8 +357,10 @@ def run_node(
     name: str = "situ",
     base_config: Config | None = None,
     defaults: Mapping[str, Any] | None = None,
+    live: Any = None,
 ) -> int:
-    """Initialise rospy, build the node and spin until shutdown (Ctrl-C)."""
+    """Initialise rospy, build the node and spin until shutdown (Ctrl-C). ``live``: a callable
+    returning the live view's sink (started once the node's parameters are good), or None."""
     import rospy
 
     try:
@@ -388,6 +374,13 @@ def run_node(
         rospy.logfatal(f"situ: not started: {err}")
         rospy.signal_shutdown("bad parameters")
         return 2
+    if live is not None:
+        try:
+            node.live = live()
+        except RuntimeError as err:  # situ.sinks.foxglove_live.LiveViewError: the port is taken
+            rospy.logfatal(f"situ: not started: {err}")
+            rospy.signal_shutdown("no live view")
+            return 2
     node.spin()
     return 0
 

@@ -35,6 +35,11 @@ def register(subparsers) -> None:
     p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
                    help="override a KB #const for every drive, e.g. -c retention_ms=4000 (repeatable); "
                         "task relevance is the KB's: -c relevance_ahead_cm=... -c relevance_behind_cm=...")
+    p.add_argument("--sweep", action="append", default=[], metavar="NAME=V1,V2,...",
+                   help="a parameter sweep: assess every drive under every combination of the values of "
+                        "the KB #consts given (repeatable, e.g. --sweep fixation_threshold=50,60,70 "
+                        "--sweep retention_ms=4000,8000); the summary gets a row per drive and setting "
+                        "(columns setting, c_NAME), the per-frame files go to DIR/drives/<setting>/")
     p.set_defaults(func=run)
 
 
@@ -50,7 +55,25 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as err:
         print(f"situ batch: {err}", file=sys.stderr)
         return 2
-    messages = kb_problem(config)
+    try:
+        sweep = batch.parse_sweep(args.sweep) if args.sweep else None
+    except ValueError as err:
+        print(f"situ batch: {err}", file=sys.stderr)
+        return 2
+    if sweep:
+        both = sorted(set(sweep) & set(config.consts))
+        if both:
+            print(f"situ batch: {', '.join(both)}: given with -c and --sweep; sweep it or fix it",
+                  file=sys.stderr)
+            return 2
+        if args.bench:
+            print("situ batch: --bench times a plain batch; drop --sweep", file=sys.stderr)
+            return 2
+        first = batch.sweep_settings(sweep)[0]   # the KB loads with the swept constants
+        sweep_check = Config(consts={**config.consts, **first})
+    else:
+        sweep_check = config
+    messages = kb_problem(sweep_check)
     if messages:                  # clingo's own words, not an error row per drive
         print("\n".join(messages), file=sys.stderr)
         return 2
@@ -64,15 +87,19 @@ def run(args: argparse.Namespace) -> int:
     try:
         df = batch.run_batch(
             args.inputs, args.out, workers=args.workers, scheduler=args.scheduler,
-            progress=not args.no_progress, config=config,
+            progress=not args.no_progress, config=config, sweep=sweep,
         )
     except ValueError as err:
         print(f"situ batch: {err}", file=sys.stderr)
         return 2
-    drives = df.drop_duplicates("drive")
+    keys = ["setting", "drive"] if sweep else ["drive"]
+    drives = df.drop_duplicates(keys)
     failed = drives[drives["status"] != "ok"]
-    print(f"situ batch: {len(drives) - len(failed)} drives ok, {len(failed)} failed; "
+    what = "drive runs" if sweep else "drives"
+    settings = f" ({len(batch.sweep_settings(sweep))} settings)" if sweep else ""
+    print(f"situ batch: {len(drives) - len(failed)} {what} ok, {len(failed)} failed{settings}; "
           f"{len(df)} rows -> {args.out}/summary.parquet, summary.csv", file=sys.stderr)
     for _, row in failed.iterrows():
-        print(f"  {row['drive']}: {row['error']}", file=sys.stderr)
+        where = f"{row['setting']}/" if sweep else ""
+        print(f"  {where}{row['drive']}: {row['error']}", file=sys.stderr)
     return 1 if len(failed) else 0

@@ -47,6 +47,9 @@ def register(subparsers) -> None:
     p.add_argument("-c", "--const", action="append", type=_const, default=[], metavar="NAME=VALUE",
                    help="override a KB #const, e.g. -c fixation_threshold=70 (repeatable)")
     p.add_argument("--name", default="situ", help="node name (default: situ)")
+    from situ.sinks.foxglove_live import add_arguments as add_live_arguments
+
+    add_live_arguments(p, linger=False, pace=False)   # --live, --host, --port
     p.add_argument("ros_args", nargs="*", metavar="ROS_ARG", help="ROS remappings and _param:=value")
     p.set_defaults(func=run)
 
@@ -132,7 +135,11 @@ def run(args: argparse.Namespace) -> int:
         print("\n".join(messages), file=sys.stderr)
         return 2
     _master_hint("situ ros")
-    return run_node([sys.argv[0], *args.ros_args], name=args.name, base_config=config, defaults=defaults)
+    from situ.sinks.foxglove_live import open_live
+
+    live = (lambda: open_live(args)) if args.live else None
+    return run_node([sys.argv[0], *args.ros_args], name=args.name, base_config=config, defaults=defaults,
+                    live=live)
 
 
 def run_play(args: argparse.Namespace) -> int:

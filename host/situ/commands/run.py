@@ -22,6 +22,9 @@ def register(sub) -> None:
                    help="override a KB #const, e.g. -c fixation_threshold=70 (repeatable)")
     p.add_argument("--out-bag", help="also write the assessments as a ROS bag (.bag: ROS 1; a directory or .mcap: ROS 2)")
     p.add_argument("--mcap", help="also write a Foxglove MCAP replay (scene boxes and the assessment)")
+    from ..sinks.foxglove_live import add_arguments as add_live_arguments
+
+    add_live_arguments(p)   # --live, --host, --port, --linger, --realtime
     p.add_argument("--recycle-every", type=int, default=1000, metavar="FRAMES",
                    help="assess in a child process replaced every FRAMES frames, so memory stays flat on "
                         "long recordings (clingo never frees a symbol); 0: in this process")
@@ -106,6 +109,7 @@ def run(args) -> int:
     from ..isolated import AssessorDied, KBError
     from ..pipeline import assess_records
     from ..sinks import open_sinks
+    from ..sinks.foxglove_live import LiveViewError
     from ..sources import read_records, unreadable_as_records
     from ..sources.bags import BagError
 
@@ -113,8 +117,7 @@ def run(args) -> int:
 
     try:
         config = Config(consts=parse_consts(args.const), budget_ms=args.budget_ms, language=args.lang)
-        Messages(args.lang)
-    except (ValueError, MessageError) as err:
+    except ValueError as err:
         print(f"situ: {err}", file=sys.stderr)
         return 2
     problem = recording_problem("situ run", args.recording, (args.out, args.out_bag, args.mcap))
@@ -124,6 +127,11 @@ def run(args) -> int:
     messages = kb_problem(config)
     if messages:                  # clingo's own words, first and alone
         print("\n".join(messages), file=sys.stderr)
+        return 2
+    try:
+        Messages(args.lang)       # the templates of that language exist
+    except MessageError as err:
+        print(f"situ: {err}", file=sys.stderr)
         return 2
     skipped = []
 
@@ -164,7 +172,7 @@ def run(args) -> int:
     except AssessorDied as err:
         print(f"situ run: {err}", file=sys.stderr)
         status = 1
-    except (FileNotFoundError, IsADirectoryError, BagError, FileExistsError) as err:
+    except (FileNotFoundError, IsADirectoryError, BagError, FileExistsError, LiveViewError) as err:
         print(f"situ run: {err}", file=sys.stderr)
         status = 2
     finally:

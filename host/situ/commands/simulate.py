@@ -49,6 +49,12 @@ def register(sub) -> None:
                    help="time before the ODD boundary when the take-over request starts (default: 12)")
     p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
                    help="override a KB #const, e.g. -c fixation_threshold=70 (repeatable)")
+    p.add_argument("--map", metavar="FILE.xodr",
+                   help="run the take-over on this map (OpenDRIVE, imported by netconvert, or a SUMO "
+                        ".net.xml) with generated traffic; records are in map coordinates")
+    from ..sinks.foxglove_live import add_arguments as add_live_arguments
+
+    add_live_arguments(p)   # --live, --host, --port, --linger, --realtime: the drive in Foxglove as it runs
     p.set_defaults(func=run)
 
 
@@ -81,6 +87,9 @@ def run(args) -> int:
     if args.record and args.out and Path(args.record).resolve() == Path(args.out).resolve():
         print(f"situ simulate: --record and --out name the same file ({args.out}): the input records "
               "and the assessments must go to different files", file=sys.stderr)
+        return 2
+    if args.no_assess and getattr(args, "live", False):
+        print("situ simulate: --live shows the assessments, but --no-assess makes none", file=sys.stderr)
         return 2
     if args.no_assess and args.out:
         print("situ simulate: --out writes assessments, but --no-assess makes none (use --record FILE)",
@@ -125,11 +134,26 @@ def run(args) -> int:
     config = SimulationConfig(profile=args.profile, seed=args.seed, duration=args.duration, rate=args.rate,
                               traffic_seed=args.traffic_seed, step_length=args.step_length,
                               tor_budget=args.tor_budget)
+    if getattr(args, "map", None):
+        if not Path(args.map).is_file():
+            print(f"situ simulate: --map {args.map}: no such file", file=sys.stderr)
+            return 2
+        config.map = Path(args.map)
     try:
         simulation = SumoSimulation(config)
-    except RuntimeError as err:
+    except (RuntimeError, ValueError) as err:
         print(f"situ simulate: {err}", file=sys.stderr)
         return 2
+    to_road = _map_view(simulation, args)   # records in map coordinates -> road coordinates (--map)
+    live = None
+    if getattr(args, "live", False):
+        from ..sinks.foxglove_live import LiveViewError, open_live
+
+        try:
+            live = open_live(args)
+        except LiveViewError as err:
+            print(f"situ simulate: {err}", file=sys.stderr)
+            return 2
     out = None
     if assessor is not None:
         out = open(args.out, "w", encoding="utf-8") if args.out else sys.stdout
@@ -139,15 +163,18 @@ def run(args) -> int:
     sim_t = 0.0
     start = time.perf_counter()
     try:
-        for record in simulation.records():
+        for raw in simulation.records():
             if record_file is not None:
-                record_file.write(_dump(record) + "\n")
+                record_file.write(_dump(_relative_map(raw, args.record)) + "\n")
+            record = to_road(raw)
             try:
                 assessment = assessor.feed(record) if assessor is not None else None
             except FrameError as err:   # a live source skips bad frames and logs them
                 skipped += 1
                 print(f"situ simulate: skipped bad frame: {err}", file=sys.stderr)
                 continue
+            if live is not None:   # hands the frame over; the view never holds up the simulation
+                live.write(record, assessment)
             if "road" in record:
                 continue
             frames += 1
@@ -160,6 +187,8 @@ def run(args) -> int:
                 print(_summary(record, assessment.to_dict() if assessment is not None else None),
                       file=sys.stderr, flush=True)
     finally:
+        if live is not None:
+            live.close()
         if record_file is not None:
             record_file.close()
         if out is not None and out is not sys.stdout:
@@ -177,3 +206,43 @@ def run(args) -> int:
           + (f"; {plural(skipped, 'bad frame')} skipped" if skipped else ""),
           file=sys.stderr)
     return 0
+
+
+def _map_view(simulation, args):
+    """For --map: a function from the simulation's records (map coordinates) to the road-aligned
+    records the assessor takes (the road line of the ego car's planned route, frames projected onto
+    it; what is left out is said on standard error); else the identity."""
+    if getattr(simulation, "scenario", None) is None:
+        return lambda record: record
+    from ..maps import MapProjection, build_route
+
+    scenario = simulation.scenario
+    projection = MapProjection(scenario.network, build_route(scenario.network, scenario.route_edges))
+    frames = [0]
+
+    def to_road(record: dict) -> dict:
+        if "road" in record:
+            return projection.road_record()
+        index = frames[0]
+        frames[0] += 1
+        try:
+            out, warnings = projection.project(record, index)
+        except ValueError:
+            return record   # the assessor reports it as a bad frame
+        if not args.quiet:
+            for warning in warnings:
+                print(f"situ simulate: {warning}", file=sys.stderr)
+        return out
+
+    return to_road
+
+
+def _relative_map(record: dict, record_path: str | None) -> dict:
+    """A road line naming a map, with the map's path relative to the recording's folder."""
+    import os
+
+    road = record.get("road") if isinstance(record, dict) else None
+    if not record_path or not isinstance(road, dict) or "map" not in road:
+        return record
+    folder = Path(record_path).resolve().parent
+    return {"road": {"map": os.path.relpath(Path(road["map"]).resolve(), folder)}}

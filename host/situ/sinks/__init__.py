@@ -1,4 +1,4 @@
-"""Sinks beyond standard output: ROS bags and Foxglove MCAP files.
+"""Sinks beyond standard output: ROS bags, Foxglove MCAP files and the live Foxglove view.
 
 A sink has write(record, assessment) (assessment None for the road record) and close()."""
 
@@ -28,4 +28,12 @@ def open_sinks(args) -> list:
     if getattr(args, "mcap", None):
         from .foxglove_mcap import FoxgloveMcapSink
         sinks.append(FoxgloveMcapSink(args.mcap))
+    if getattr(args, "live", False):
+        from .foxglove_live import open_live
+        try:
+            sinks.append(open_live(args))   # LiveViewError when the port is taken
+        except Exception:
+            for sink in sinks:
+                sink.close()
+            raise
     return sinks

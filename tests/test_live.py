@@ -1,0 +1,242 @@
+"""The live view (`situ run --live`): a WebSocket client of the Foxglove protocol subscribes and gets
+the frames in order; a client that does not read does not slow the assessment and later gets the
+newest frame."""
+
+from __future__ import annotations
+
+import base64
+import contextlib
+import json
+import os
+import signal
+import socket
+import struct
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("foxglove")
+ws_client = pytest.importorskip("websockets.sync.client")
+
+ROOT = Path(__file__).resolve().parents[1]
+SITU = Path(sys.executable).with_name("situ")
+RECORDING = ROOT / "fixtures" / "default.jsonl"    # 300 frames, 20 vehicles
+FRAMES = sum(1 for line in RECORDING.read_text().splitlines() if '"road"' not in line[:12])
+# foxglove-sdk speaks the Foxglove WebSocket protocol v1 under the subprotocol name foxglove.sdk.v1
+# (the same protocol as foxglove.websocket.v1, which it does not accept).
+SUBPROTOCOLS = ["foxglove.sdk.v1", "foxglove.websocket.v1"]
+MCAP_CHANNELS = {"/scene": ("protobuf", "foxglove.SceneUpdate"), "/assessment": ("json", "situ.Assessment"),
+                 "/tf": ("protobuf", "foxglove.FrameTransforms")}
+TIMEOUT = 120.0
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _start(tmp_path: Path, port: int, name: str, *extra: str) -> tuple[subprocess.Popen, Path]:
+    out = tmp_path / f"{name}.jsonl"
+    err = open(tmp_path / f"{name}.err", "wb")
+    proc = subprocess.Popen([str(SITU), "run", str(RECORDING), "--live", "--port", str(port), "--out", str(out),
+                             *extra], stdout=subprocess.DEVNULL, stderr=err, cwd=ROOT, start_new_session=True)
+    err.close()
+    return proc, out
+
+
+def _stop(proc: subprocess.Popen) -> None:
+    """Stop what the test started, bounded in time: Ctrl-C (ends a linger), then SIGKILL."""
+    if proc.poll() is None:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(15)
+        except subprocess.TimeoutExpired:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(10)
+
+
+class Client:
+    """A Foxglove WebSocket protocol client: connect, read the advertisements, subscribe to every channel."""
+
+    def __init__(self, port: int, proc: subprocess.Popen, max_queue: int | None = 16):
+        deadline = time.monotonic() + 60
+        while True:
+            try:
+                self._connect = ws_client.connect(f"ws://127.0.0.1:{port}", subprotocols=SUBPROTOCOLS,
+                                                  max_size=None, max_queue=max_queue, open_timeout=5)
+                self.ws = self._connect.__enter__()
+                break
+            except OSError:
+                if proc.poll() is not None or time.monotonic() > deadline:
+                    raise
+                time.sleep(0.02)
+        assert self.ws.subprotocol == "foxglove.sdk.v1"
+        info = json.loads(self.ws.recv(timeout=10))
+        assert info["op"] == "serverInfo"
+        self.channels: dict[int, dict] = {}
+        while set(c["topic"] for c in self.channels.values()) < set(MCAP_CHANNELS):
+            msg = json.loads(self.ws.recv(timeout=10))
+            if msg["op"] == "advertise":
+                self.channels.update({c["id"]: c for c in msg["channels"]})
+        # subscription id = channel id, to read the messages back
+        self.ws.send(json.dumps({"op": "subscribe", "subscriptions": [
+            {"id": cid, "channelId": cid} for cid in self.channels]}))
+
+    def topics(self) -> dict[str, tuple[str, str]]:
+        return {c["topic"]: (c["encoding"], c["schemaName"]) for c in self.channels.values()}
+
+    def messages(self, until=None, timeout: float = TIMEOUT, idle: float | None = None):
+        """Yield (topic, log time, payload) of the message data; stop at `until(topic, payload)`,
+        at the timeout, or after `idle` seconds without a message."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            try:
+                msg = self.ws.recv(timeout=idle if idle is not None else max(deadline - time.monotonic(), 0.01))
+            except TimeoutError:
+                return
+            if isinstance(msg, str):
+                continue
+            op, sub, log_time = struct.unpack_from("<BIQ", msg)
+            if op != 1:
+                continue
+            topic = self.channels[sub]["topic"]
+            yield topic, log_time, msg[13:]
+            if until is not None and until(topic, msg[13:]):
+                return
+
+    def close(self) -> None:
+        with contextlib.suppress(Exception):
+            self._connect.__exit__(None, None, None)
+
+
+def _last_frame(topic, payload) -> bool:
+    return topic == "/assessment" and json.loads(payload)["frame"] == FRAMES - 1
+
+
+def _decoder(channel: dict):
+    from mcap.records import Schema
+    from mcap_protobuf.decoder import DecoderFactory
+
+    schema = Schema(id=1, name=channel["schemaName"], encoding="protobuf", data=base64.b64decode(channel["schema"]))
+    return DecoderFactory().decoder_for("protobuf", schema)
+
+
+def _wait_lines(path: Path, n: int, proc: subprocess.Popen, timeout: float = TIMEOUT) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if path.exists() and path.read_bytes().count(b"\n") >= n:
+            return
+        assert proc.poll() is None, "situ run ended before its last frame"
+        time.sleep(0.02)
+    raise AssertionError(f"{path}: not {n} lines after {timeout} s")
+
+
+def test_a_subscriber_gets_the_frames_in_order(tmp_path):
+    port = _free_port()
+    proc, out = _start(tmp_path, port, "reader", "--linger", "30")
+    client = None
+    try:
+        client = Client(port, proc)
+        assert client.topics() == MCAP_CHANNELS   # the MCAP replay's topics and schemas
+        got = list(client.messages(until=_last_frame))
+        _wait_lines(out, FRAMES, proc)
+    finally:
+        if client is not None:
+            client.close()
+        _stop(proc)
+    frames = [json.loads(p)["frame"] for t, _, p in got if t == "/assessment"]
+    assert frames and frames[-1] == FRAMES - 1
+    assert frames == sorted(set(frames))              # in order, none twice
+    assert len(frames) >= FRAMES - 20                 # all but those before the subscription
+    lines = {json.loads(line)["frame"]: json.loads(line) for line in out.read_text().splitlines()}
+    assert all(json.loads(p) == lines[json.loads(p)["frame"]] for t, _, p in got if t == "/assessment")
+    times = [lt for t, lt, _ in got if t == "/scene"]
+    assert times == sorted(times) and len(times) == len(frames)
+    scene_channel = next(c for c in client.channels.values() if c["topic"] == "/scene")
+    last = _decoder(scene_channel)([p for t, _, p in got if t == "/scene"][-1])
+    ids = {e.id for e in last.entities}
+    assert {"road", "ego"} <= ids
+    assert {f"vehicle/{v}" for v in lines[FRAMES - 1]["world"]["entities"]} <= ids
+    assert [d.type for d in last.deletions] == [1]
+
+
+def test_a_client_that_does_not_read_does_not_slow_the_assessment(tmp_path):
+    # without a client
+    port = _free_port()
+    started = time.monotonic()
+    proc, out = _start(tmp_path, port, "alone")
+    try:
+        proc.wait(TIMEOUT)
+    finally:
+        _stop(proc)
+    alone = time.monotonic() - started
+    assert proc.returncode == 0 and out.read_bytes().count(b"\n") == FRAMES
+
+    # with a subscribed client that reads nothing until the drive is over
+    port = _free_port()
+    started = time.monotonic()
+    proc, out = _start(tmp_path, port, "stalled", "--linger", "60")
+    client = None
+    try:
+        client = Client(port, proc, max_queue=1)   # the client library stops reading when its queue is full
+        _wait_lines(out, FRAMES, proc)
+        stalled = time.monotonic() - started
+        got = list(client.messages(timeout=60, idle=3.0))   # now it reads: the backlog, then the newest
+    finally:
+        if client is not None:
+            client.close()
+        _stop(proc)
+    print(f"situ run --live: {alone:.2f} s alone, {stalled:.2f} s with a client that did not read; "
+          f"it later got {sum(t == '/assessment' for t, _, _ in got)} of {FRAMES} frames")
+    assert stalled < alone * 1.5 + 3.0
+    frames = [json.loads(p)["frame"] for t, _, p in got if t == "/assessment"]
+    assert frames and frames[-1] == FRAMES - 1            # the newest frame reached it
+    assert frames == sorted(set(frames))
+    assert "live view" in (tmp_path / "stalled.err").read_text()
+
+
+def test_the_port_in_use_is_an_error(tmp_path):
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        s.listen()
+        port = s.getsockname()[1]
+        r = subprocess.run([str(SITU), "run", str(ROOT / "fixtures" / "handmade_takeover.jsonl"), "--live",
+                            "--port", str(port), "--out", str(tmp_path / "x.jsonl")],
+                           capture_output=True, text=True, timeout=TIMEOUT, cwd=ROOT)
+    assert r.returncode == 2
+    assert "cannot serve the live view" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_the_sink_in_process_skips_to_the_newest_frame():
+    """The mailbox: when frames come faster than the view logs them, the view shows the newest."""
+    from situ.sinks.foxglove_live import FoxgloveLiveSink
+
+    sink = FoxgloveLiveSink(port=0)
+    try:
+        assert sink.url == f"ws://127.0.0.1:{sink.port}" and sink.port > 0
+        gate = threading.Event()
+        logged = []
+        original = sink._view.log
+
+        def slow_log(record, assessment):
+            gate.wait(10)
+            logged.append(assessment["frame"])
+            return original(record, assessment)
+
+        sink._view.log = slow_log
+        sink.write({"road": {"lanes": [-1, -2], "lane_ends": []}})
+        for k in range(50):
+            sink.write({"t": k / 10, "vehicles": []}, {"frame": k, "t": k / 10, "world": {}, "driver": {},
+                                                      "awareness": {}})
+        gate.set()
+    finally:
+        sink.close()
+    assert logged[-1] == 49 and logged == sorted(logged) and len(logged) < 50
+    assert sink.skipped == 50 - len(logged)
