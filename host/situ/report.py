@@ -97,10 +97,14 @@ def load_results(results: str | os.PathLike, records: list[dict] | None = None) 
         else:
             raise ValueError(f"{p}: no summary.parquet or summary.csv (not a `situ batch` output directory)")
         drives = {}
-        for name in dict.fromkeys(summary["drive"].astype(str)):
-            f = p / "drives" / f"{name}.jsonl"
-            if f.exists():
-                drives[name] = f
+        settings = summary["setting"].astype(str) if "setting" in summary else None
+        for i, name in enumerate(summary["drive"].astype(str)):
+            if settings is not None and settings.iloc[i] not in ("", "nan", "None", "<NA>"):
+                label, f = f"{settings.iloc[i]}/{name}", p / "drives" / settings.iloc[i] / f"{name}.jsonl"
+            else:     # a sweep writes drives/<setting>/<name>.jsonl, a plain batch drives/<name>.jsonl
+                label, f = name, p / "drives" / f"{name}.jsonl"
+            if label not in drives and f.exists():
+                drives[label] = f
         return {"kind": "batch", "dir": p, "summary": summary, "drives": drives}
     if not p.exists():
         raise ValueError(f"{p}: no such file or directory")
@@ -626,6 +630,9 @@ def build_report(results: str | os.PathLike, *, records: list[dict] | None = Non
         out.append("<h2>Across drives</h2>")
         for caption, png in plot_distributions(summary):
             out.append(f"<figure>{_img(png, caption)}<figcaption>{html.escape(caption)}</figcaption></figure>")
+        from .report_sweep import sweep_section
+
+        out.append(sweep_section(summary, res["dir"]))   # "" for a batch without a sweep
     out.append("<h2>Drives</h2>")
     names = list(res["drives"])
     shown = names[:max_drives] if max_drives >= 0 else names

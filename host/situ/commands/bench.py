@@ -42,6 +42,15 @@ def run(args) -> int:
     results = bench(tuple(args.vehicles), frames=args.frames, seed=args.seed,
                     baseline=not args.no_baseline, cli=not args.no_cli)
     text = summary(results)
+    try:          # the map projection (issue: real roads): its own figure, with its target
+        from ..maps import bench_projection
+
+        proj = bench_projection(vehicles=200, frames=min(args.frames, 200), repeats=3)
+        ms = proj["median_s"] * 1000
+        text += (f"\nmap projection (fixtures/maps/highway_merge_split.xodr): {ms:.3f} ms per frame at 200 vehicles, "
+                 f"median of {proj['repeats']} runs (target <= 1 ms: {'met' if ms <= 1.0 else 'not met'})")
+    except ImportError as err:      # sumolib is in the `sim` extra
+        text += f"\nmap projection: not measured ({err})"
     print(text)
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:
