@@ -335,3 +335,30 @@ def test_situ_simulate_on_a_map_in_sumo_records_map_coordinates_that_situ_run_as
     assert len(ran) == len(assessed) == 30
     assert [x["world"]["relations"] for x in ran] == [x["world"]["relations"] for x in assessed]
     assert any(x["world"]["entities"] for x in ran)
+
+
+def test_the_report_draws_the_real_road_shape(tmp_path, split):
+    """situ report --input on a map recording adds, beside each bird's-eye view (road coordinates),
+    the map's lanes with the sensed positions in map coordinates."""
+    from situ import report
+
+    ego = ("ego", "-0#2_2", 10.0, -2, 0.0)
+    others = [("a", "-0#2_2", 40.0, -2, 0.0), ("b", "-0#2_1", 30.0, -3, 0.0)]
+    map_frames, _ = scene(split, ego, others, frames=4)
+    path = write_recording(tmp_path, map_frames)
+    on_map = report.map_of_recording(path)
+    assert on_map is not None and len(on_map["frames"]) == 4 and len(on_map["outline"]) > 10
+    assessed = tmp_path / "assessed.jsonl"
+    run = subprocess.run([sys.executable, "-m", "situ.cli", "run", str(path), "--out", str(assessed)],
+                         capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert run.returncode == 0, run.stderr
+    html = tmp_path / "report.html"
+    done = subprocess.run([sys.executable, "-m", "situ.cli", "report", str(assessed), "--input", str(path),
+                           "--out", str(html)], capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert html.read_text(encoding="utf-8").count("The real road shape") >= 1
+    fig = report.map_figure(on_map["outline"], map_frames[0], json.loads(assessed.read_text().splitlines()[0]), "t")
+    ax = fig.axes[0]
+    assert len(ax.lines) == len(on_map["outline"]) and len(ax.patches) == 3   # the lanes; a, b and the ego
+    # a recording in road coordinates has no map view
+    assert report.map_of_recording(ROOT / "fixtures" / "handmade_takeover.jsonl") is None

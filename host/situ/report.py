@@ -580,7 +580,7 @@ def _img(b64: str, alt: str) -> str:
     return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{b64}">'
 
 
-def _drive_section(drive: dict, records: list[dict] | None = None) -> str:
+def _drive_section(drive: dict, records: list[dict] | None = None, on_map: dict | None = None) -> str:
     name, assessments, rows = drive["name"], drive["assessments"], drive["rows"]
     parts = [f'<h3 id="drive-{html.escape(name)}">{html.escape(name)}</h3>']
     if not assessments:
@@ -608,11 +608,72 @@ def _drive_section(drive: dict, records: list[dict] | None = None) -> str:
                          "each vehicle; dashed: where the driver believes them; yellow ring: the attention "
                          f'target.</figcaption></figure><div class="causes"><h4>At the {html.escape(label)} '
                          f"(t = {float(a.get('t', 0.0)):.1f} s)</h4>{_causes_html(a)}</div></div>")
+            if on_map:
+                raw = on_map["frames"].get(round(float(a.get("t", 0.0)), 6))
+                if raw is not None:
+                    fig = map_figure(on_map["outline"], raw, a, f"{name}: the road on the map at the {label}")
+                    parts.append(f"<figure>{_img(_png(fig), f'{name} map at the {label}')}<figcaption>The real "
+                                 "road shape (the map's lanes) with the sensed positions in map coordinates, "
+                                 "coloured as above.</figcaption></figure>")
     return "\n".join(parts)
 
 
+def map_of_recording(path: str | os.PathLike) -> dict | None:
+    """For a recording in map coordinates: {"outline": the map's lanes as polylines, "frames": raw
+    frame records by t}, else None (the bird's-eye views are in road coordinates either way)."""
+    from .sources.jsonl import read_jsonl_records
+
+    p = Path(path)
+    if not p.is_file() or not p.name.endswith((".jsonl", ".json", ".ndjson")):
+        return None
+    frames, outline = {}, None
+    for record in read_jsonl_records(p):
+        road = record.get("road") if isinstance(record, dict) else None
+        if road is not None:
+            if not isinstance(road, dict) or "map" not in road:
+                return None
+            from .maps import road_outline
+
+            outline = road_outline(p.parent / road["map"])
+        elif outline is not None and "t" in record:
+            frames[round(float(record["t"]), 6)] = record
+        elif outline is None:
+            return None
+    return {"outline": outline, "frames": frames} if outline is not None else None
+
+
+def map_figure(outline: list, raw: dict, a: dict, title: str, radius: float = 150.0):
+    """The real road shape around the ego car: the map's lanes and the vehicles of one raw (map
+    coordinate) frame record, coloured by the KB's status."""
+    from matplotlib.patches import Circle
+
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7, 5))
+    ego = raw.get("ego") or {}
+    ex, ey = (ego.get("position") or [0.0, 0.0])[:2]
+    for line in outline:
+        xs, ys = zip(*line)
+        ax.plot(xs, ys, color="#9a9a9a", lw=0.6, zorder=1)
+    status = sv.vehicle_status(a)
+    for v in raw.get("vehicles") or []:
+        x, y = v["position"][:2]
+        ax.add_patch(Circle((x, y), 1.6, facecolor=sv.status_colour(status.get(v.get("ID"))), edgecolor="black",
+                            lw=0.5, zorder=3))
+        ax.text(x, y + 2.2, str(v.get("ID")), fontsize=6, ha="center", zorder=4, clip_on=True)
+    ax.add_patch(Circle((ex, ey), 1.8, facecolor=sv.EGO_COLOUR, edgecolor="black", lw=0.6, zorder=5))
+    ax.set_xlim(ex - radius, ex + radius)
+    ax.set_ylim(ey - radius * 0.7, ey + radius * 0.7)
+    ax.set_aspect("equal")
+    ax.set_title(title, loc="left", fontsize=9)
+    ax.set_xlabel("x (map) [m]")
+    ax.set_ylabel("y (map) [m]")
+    fig.tight_layout()
+    return fig
+
+
 def build_report(results: str | os.PathLike, *, records: list[dict] | None = None, max_drives: int = 12,
-                 title: str | None = None, sagat: str | os.PathLike | None = None) -> str:
+                 title: str | None = None, sagat: str | os.PathLike | None = None,
+                 on_map: dict | None = None) -> str:
     """The report as one HTML string."""
     res = load_results(results, records)
     summary = res["summary"]
@@ -645,7 +706,7 @@ def build_report(results: str | os.PathLike, *, records: list[dict] | None = Non
             rows = summary[summary["drive"] == name].to_dict("records")
             if rows:  # the batch's rows (from the input records) know the TOR exactly
                 drive["rows"] = rows
-        out.append(_drive_section(drive, records))
+        out.append(_drive_section(drive, records, on_map))
     if sagat is not None:   # `situ sagat score --out SUMMARY.csv`: the validation against people
         from .sagat_report import section
 

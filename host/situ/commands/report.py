@@ -76,14 +76,17 @@ def run(args: argparse.Namespace) -> int:
             return 2
         try:
             records = list(read_records(args.input))
+            on_map = report.map_of_recording(args.input)
         except (FrameError, BagError, OSError) as err:
             print(f"situ report: --input {args.input}: {err}", file=sys.stderr)
             return 2
+    else:
+        on_map = None
     try:
         if args.sagat and not Path(args.sagat).is_file():
             raise ValueError(f"--sagat {args.sagat}: no such file (write it with situ sagat score --out)")
         path = report.write_report(args.results, args.out, records=records, max_drives=args.max_drives,
-                                   title=args.title, sagat=args.sagat)
+                                   title=args.title, sagat=args.sagat, on_map=on_map)
     except ValueError as err:
         print(f"situ report: {err}", file=sys.stderr)
         return 2
