@@ -94,7 +94,8 @@ divergence(phantom_gap, gap(A,B), prio_phantom_gap, T) :- phantom(gap(A,B), T), 
 impossible(C, T) :- possible(driver, C, T), not possible(world, C, T).
 % Believing a lane empty only because one has not looked at it: the vehicles
 % missed there rank first (pointing at them is what helps), then this.
-unchecked(change_lane(E,L1,L2,empty(L2)), T) :- impossible(change_lane(E,L1,L2,empty(L2)), T).
+% (Only while the world has the lane-change task too: without it, looking would not help.)
+unchecked(change_lane(E,L1,L2,empty(L2)), T) :- impossible(change_lane(E,L1,L2,empty(L2)), T), lane_change_task(world, T).
 % A lane change is named change_lane(L1,L2,Loc) in the divergences (the ego car is implied).
 divergence(impossible_lane_change, change_lane(L1,L2,Loc), prio_impossible_lane_change + U, T) :-
     impossible(change_lane(E,L1,L2,Loc), T), not unchecked(change_lane(E,L1,L2,Loc), T), urgency(U, T).

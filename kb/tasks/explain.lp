@@ -110,7 +110,8 @@ detail(wrong_lane, E, believed_on_other_lane, actual_lane, LW, T) :-
 % phantom_gap gap(A,B): in the world a vehicle X is between A and B: never seen,
 % or it moved in after the driver last looked at it, or seen but believed
 % elsewhere; or A and B are no longer next to each other on one lane at all.
-in_gap(A, B, X, T) :- divergence(phantom_gap, gap(A,B), _, T), next(world, A, X, T), X != B.
+in_gap(A, B, X, T) :- divergence(phantom_gap, gap(A,B), _, T), gap_lane(driver, gap(A,B), L, T),
+                      lane_of(world, A, L, T), lane_of(world, B, L, T), next(world, A, X, T), X != B.
 moved_in(X, Ms, T) :- in_gap(_, _, X, T), holds_at(world, last_lane_change(X), lc(_,_,Ms), T),
                       holds_at(driver, last_fixation(X), L0, T), Ms > L0.
 seen_before(X, T) :- in_gap(_, _, X, T), holds_at(driver, perceived(X), true, T).
@@ -160,7 +161,9 @@ moved_off(W, K, L1, L2, Loc, T) :- elsewhere(W, K, L1, L2, Loc, _, _, T).
 moved_off(W, K, L1, L2, Loc, T) :- absent(W, K, L1, L2, Loc, _, T).
 because(K, change_lane(L1,L2,Loc), vehicle_elsewhere, T) :- elsewhere(_, K, L1, L2, Loc, _, _, T).
 detail(K, change_lane(L1,L2,Loc), vehicle_elsewhere, vehicle, X, T) :- elsewhere(_, K, L1, L2, Loc, X, _, T).
-detail(K, change_lane(L1,L2,Loc), vehicle_elsewhere, lane, LX, T) :- elsewhere(_, K, L1, L2, Loc, _, LX, T).
+% Where it really is (the world's lane, also when the driver believes it elsewhere).
+detail(K, change_lane(L1,L2,Loc), vehicle_elsewhere, lane, LX, T) :-
+    elsewhere(_, K, L1, L2, Loc, X, _, T), lane_of(world, X, LX, T).
 % Not in the view at all: in the driver's view never seen or forgotten, in the world gone.
 because(K, change_lane(L1,L2,Loc), vehicle_absent, T) :- absent(_, K, L1, L2, Loc, _, T).
 detail(K, change_lane(L1,L2,Loc), vehicle_absent, vehicle, X, T) :- absent(_, K, L1, L2, Loc, X, T).
@@ -172,6 +175,10 @@ taken_by(W, K, L1, L2, ahead(A), X, T)  :- taken(W, K, L1, L2, ahead(A), T), not
                                            last(W, L2, X, T), X != A.
 taken_by(W, K, L1, L2, empty(L2), X, T) :- taken(W, K, L1, L2, empty(L2), T), first(W, L2, X, T).
 because(K, change_lane(L1,L2,Loc), location_taken, T) :- taken_by(_, K, L1, L2, Loc, _, T).
+% Neither: the vehicles that bound it are in place but leave no free space there
+% (they touch, or the space lies past the end of the lane) in that view.
+because(K, change_lane(L1,L2,Loc), no_space, T) :- taken(W, K, L1, L2, Loc, T), not moved_off(W, K, L1, L2, Loc, T),
+                                                  not taken_by(W, K, L1, L2, Loc, _, T).
 detail(K, change_lane(L1,L2,Loc), location_taken, vehicle, X, T) :- taken_by(_, K, L1, L2, Loc, X, T).
 % In the driver's view: is that vehicle still there (sensed now, at a remembered
 % place) or not there at all (a phantom of the driver's memory)?

@@ -20,7 +20,7 @@
 % - World: ahead(v) on -3, at least max(20700 + 665 + 900, 26150) = 26150, at most
 %   28400: possible (behind(v) is out of reach there: 20700 is behind 26150). In the
 %   driver's view v is on -1: missed_lane_change, cause vehicle_elsewhere, vehicle =
-%   "v", lane = -1 (its lane in the driver's view, which lacks the change).
+%   "v", lane = -3 (where v really is: the world's lane).
 % - Driver: -3 believed empty, 26150..28400, possible; v is on it in the world:
 %   impossible_lane_change (unchecked), causes lane_never_checked (no last_look(-3))
 %   and location_taken, vehicle = "v".
@@ -67,7 +67,7 @@ row_first(-1,r("v",predicted),70). row_first(-2,r("ego",sensed),70). row_first(-
 % must: detail(missed_lane_change,change_lane(-2,-1,empty(-1)),location_taken,to_lane,-1,70)
 % must: detail(missed_lane_change,change_lane(-2,-1,empty(-1)),location_taken,direction,left,70)
 % must: detail(missed_lane_change,change_lane(-2,-3,ahead("v")),vehicle_elsewhere,vehicle,"v",70)
-% must: detail(missed_lane_change,change_lane(-2,-3,ahead("v")),vehicle_elsewhere,lane,-1,70)
+% must: detail(missed_lane_change,change_lane(-2,-3,ahead("v")),vehicle_elsewhere,lane,-3,70)
 % must: detail(missed_lane_change,change_lane(-2,-3,ahead("v")),vehicle_elsewhere,from_lane,-2,70)
 % must: detail(missed_lane_change,change_lane(-2,-3,ahead("v")),vehicle_elsewhere,to_lane,-3,70)
 % must: detail(missed_lane_change,change_lane(-2,-3,ahead("v")),vehicle_elsewhere,direction,right,70)

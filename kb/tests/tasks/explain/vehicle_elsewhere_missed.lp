@@ -10,8 +10,8 @@
 % - The world has gap(a,b): at least max(11500 + 3165, 16150) = 16150, at most
 %   min(27500 - 3165, 18400) = 18400, possible. In the driver's view b, a vehicle that
 %   bounds it, is on -2: missed_lane_change, cause vehicle_elsewhere with vehicle = "b"
-%   and lane = -2, b's lane in the view that lacks the lane change (the driver's: where
-%   the driver believes it).
+%   and lane = -1, where b really is (the world's lane: the message tells the driver
+%   where it is now, not where they believe it).
 % - The driver believes ahead(a) (a the frontmost on -1): 16150..18400, possible. In
 %   the world b is ahead of a on -1: impossible_lane_change, cause location_taken with
 %   vehicle = "b" (a world cause: no believed detail).
@@ -49,7 +49,7 @@ row_first(-2,r("ego",sensed),60). row_next(-2,r("ego",sensed),r("b",predicted),6
 % must: because(wrong_lane,"b",changed_lane_unseen,60)
 % exact: because/4
 % must: detail(missed_lane_change,change_lane(-2,-1,gap("a","b")),vehicle_elsewhere,vehicle,"b",60)
-% must: detail(missed_lane_change,change_lane(-2,-1,gap("a","b")),vehicle_elsewhere,lane,-2,60)
+% must: detail(missed_lane_change,change_lane(-2,-1,gap("a","b")),vehicle_elsewhere,lane,-1,60)
 % must: detail(missed_lane_change,change_lane(-2,-1,gap("a","b")),vehicle_elsewhere,from_lane,-2,60)
 % must: detail(missed_lane_change,change_lane(-2,-1,gap("a","b")),vehicle_elsewhere,to_lane,-1,60)
 % must: detail(missed_lane_change,change_lane(-2,-1,gap("a","b")),vehicle_elsewhere,direction,left,60)
