@@ -83,3 +83,15 @@ def test_bench_command_writes_json(tmp_path):
     assert "20 vehicles: median" in run.stderr
     data = json.loads(out.read_text())
     assert data["results"][0]["vehicles"] == 20 and "summary" in data
+
+
+def test_the_attentive_scene_fills_the_driver_view():
+    """--attentive: every vehicle is fixated every 4 frames, so after 4 frames the driver view
+    holds every vehicle (the sparse scene's driver looks at one of the 8 nearest every 0.3 s)."""
+    from situ.bench import scene_records
+    from situ.pipeline import assess_records
+
+    out = list(assess_records(scene_records(30, 8, attentive=True)))
+    assert len(out[-1].driver.entities) == len(out[-1].world.entities) == 30
+    sparse = list(assess_records(scene_records(30, 8)))
+    assert len(sparse[-1].driver.entities) < 30

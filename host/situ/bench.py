@@ -34,11 +34,14 @@ LANES = (-1, -2, -3)
 LANE_Y = {-1: -1.6, -2: -4.8, -3: -8.0}
 
 
-def scene_stream(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0, renew_every: int = 0):
+def scene_stream(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0, renew_every: int = 0,
+                 attentive: bool = False):
     """A road record, then `frames` frames: N vehicles spread over 3 lanes around the ego car.
 
     With renew_every > 0, one vehicle is replaced by a new one (a new id) every that many frames,
-    as on a long drive where traffic comes and goes."""
+    as on a long drive where traffic comes and goes. The driver glances at one of the 8 nearest
+    vehicles every 0.3 s; an attentive driver fixates every vehicle every 4 frames (staggered), so
+    the driver view is as large as the world."""
     rng = random.Random(seed)
     per_lane = max(1, vehicles // 3)
     spacing = 30.0
@@ -65,14 +68,15 @@ def scene_stream(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0, 
             near = sorted(traffic, key=lambda v: abs(v["x0"] + v["speed"] * t - ego_x))[:8]
             look = rng.choice(near)["id"] if near else None
         vs = []
-        for v in traffic:
+        for k, v in enumerate(traffic):
+            seen = (f + k) % 4 == 0 if attentive else v["id"] == look
             length, width = (12.0, 2.5) if v["type"] == "truck" else (4.5, 1.8)
             vs.append({"ID": v["id"], "type": v["type"],
                        "position": [round(v["x0"] + v["speed"] * t, 3), LANE_Y[v["lane"]], 0.0],
                        "orientation": [0.0, 0.0, 0.0], "velocities": [v["speed"], 0.0, 0.0],
                        "acceleration": [0.0, 0.0, 0.0], "dimension": [length, width, 1.5], "lane": v["lane"],
-                       "fixation_probability": 0.9 if v["id"] == look else 0.05,
-                       "fixation_time": 200 if v["id"] == look else 0})
+                       "fixation_probability": 0.9 if seen else 0.05,
+                       "fixation_time": 200 if seen else 0})
         tor = f >= 10
         yield {
             "t": t,
@@ -87,8 +91,9 @@ def scene_stream(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0, 
         }
 
 
-def scene_records(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0) -> list[dict]:
-    return list(scene_stream(vehicles, frames, seed, rate))
+def scene_records(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0,
+                  attentive: bool = False) -> list[dict]:
+    return list(scene_stream(vehicles, frames, seed, rate, attentive=attentive))
 
 
 def soak(frames: int = 100_000, vehicles: int = 20, seed: int = 1, recycle_every: int = 1000, report=None) -> dict:
@@ -246,9 +251,9 @@ def run_cli_floor(programs: list[list]) -> dict | None:
 
 
 def bench_size(n: int, frames: int = 200, baseline_frames: int = 30, seed: int = 1,
-               baseline: bool = True, cli: bool = True) -> dict:
+               baseline: bool = True, cli: bool = True, attentive: bool = False) -> dict:
     """The figures for one vehicle count (run in a fresh process by bench())."""
-    road, fs = _frames(scene_records(n, frames, seed))
+    road, fs = _frames(scene_records(n, frames, seed, attentive=attentive))
     programs: list = []
     row = {"vehicles": n, "frames": len(fs), **run_pipeline(road, fs, Config(), capture=programs if cli else None)}
     per_frame = row.pop("per_frame_ms")
@@ -265,7 +270,7 @@ def bench_size(n: int, frames: int = 200, baseline_frames: int = 30, seed: int =
 
 
 def bench(counts=(20, 50, 100, 200, 400), frames: int = 200, baseline_frames: int = 30, seed: int = 1,
-          baseline: bool = True, cli: bool = True) -> list[dict]:
+          baseline: bool = True, cli: bool = True, attentive: bool = False) -> list[dict]:
     """Every vehicle count in a fresh process, one after the other: clingo keeps every symbol it
     made, so in one process the later sizes would pay for the earlier ones' symbol table and the
     peak memory would add up (`situ run` recycles its assessor process the same way)."""
@@ -276,7 +281,7 @@ def bench(counts=(20, 50, 100, 200, 400), frames: int = 200, baseline_frames: in
     with ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn"),
                              max_tasks_per_child=1) as pool:
         for n in counts:
-            row = pool.submit(bench_size, n, frames, baseline_frames, seed, baseline, cli).result()
+            row = pool.submit(bench_size, n, frames, baseline_frames, seed, baseline, cli, attentive).result()
             results.append(row)
             print(_line(row), file=sys.stderr, flush=True)
     return results

@@ -12,6 +12,8 @@ def register(sub) -> None:
     p.add_argument("--vehicles", type=int, nargs="+", default=[20, 50, 100, 200, 400])
     p.add_argument("--frames", type=int, default=200, help="frames per vehicle count")
     p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--attentive", action="store_true",
+                   help="an attentive driver: every vehicle fixated every 4 frames, so the driver view is as large as the world")
     p.add_argument("--no-baseline", action="store_true", help="skip the straightforward baseline")
     p.add_argument("--no-cli", action="store_true", help="skip the clingo command-line floor")
     p.add_argument("--json", help="also write the figures as JSON to this file")
@@ -40,7 +42,7 @@ def run(args) -> int:
     print(f"situ bench: {platform.processor() or platform.machine()}, Python {platform.python_version()}, "
           f"one core, each vehicle count in a fresh process, {args.frames} frames per size", file=sys.stderr)
     results = bench(tuple(args.vehicles), frames=args.frames, seed=args.seed,
-                    baseline=not args.no_baseline, cli=not args.no_cli)
+                    baseline=not args.no_baseline, cli=not args.no_cli, attentive=args.attentive)
     text = summary(results)
     try:          # the map projection (issue: real roads): its own figure, with its target
         from ..maps import bench_projection
