@@ -204,16 +204,16 @@ class Assessment:
 # ---------------------------------------------------------------------------
 # Draining a model.
 
+# The contract's names of the arguments of each location kind (docs/FORMATS.md); a kind that a
+# rule of the KB adds keeps its arguments as a list.
+LOCATION_FIELDS = {"gap": ("rear", "front"), "behind": ("rear",), "ahead": ("front",), "empty": ("lane",)}
+
+
 def _location(loc: clingo.Symbol) -> dict:
-    kind = loc.name
-    args = loc.arguments
-    if kind == "gap":
-        return {"kind": "gap", "rear": text(args[0]), "front": text(args[1])}
-    if kind == "behind":
-        return {"kind": "behind", "rear": text(args[0])}
-    if kind == "ahead":
-        return {"kind": "ahead", "front": text(args[0])}
-    return {"kind": "empty", "lane": args[0].number}
+    fields = LOCATION_FIELDS.get(loc.name)
+    if fields is None or len(fields) != len(loc.arguments):
+        return {"kind": text(loc) if not loc.arguments else loc.name, "args": [value(a) for a in loc.arguments]}
+    return {"kind": loc.name, **{f: value(a) for f, a in zip(fields, loc.arguments)}}
 
 
 def element_text(element: clingo.Symbol) -> str:
