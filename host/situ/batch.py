@@ -351,11 +351,11 @@ def write_summary(rows: list[dict], out_dir: str | os.PathLike):
 # --------------------------------------------------------------------------- parameter sweeps
 
 
-def parse_sweep(items: Iterable[str]) -> dict[str, list[int]]:
-    """``["fixation_threshold=50,60,70", "retention_ms=4000,8000"]`` -> {name: [values]} (in the
-    order given; a name given twice is an error). The names must be #consts of the KB
-    (situ.kb.UnknownConstant, a ValueError, names the close ones)."""
-    sweep: dict[str, list[int]] = {}
+def parse_value_lists(items: Iterable[str], option: str, usage: str) -> dict[str, list[int]]:
+    """``NAME=V1,V2,...`` items of a command-line option -> {NAME: [V1, V2, ...]} in the order given;
+    a malformed item or a name given twice is a ValueError naming the option (shared by
+    --sweep and situ sagat fit's --grid)."""
+    out: dict[str, list[int]] = {}
     for item in items:
         name, sep, values = item.partition("=")
         name = name.strip()
@@ -364,12 +364,21 @@ def parse_sweep(items: Iterable[str]) -> dict[str, list[int]]:
         except ValueError:
             vals = []
         if not sep or not name or not vals:
-            raise ValueError(f"--sweep {item}: expected NAME=V1,V2,... (integers)")
-        if name in sweep:
-            raise ValueError(f"--sweep {name} given twice")
+            raise ValueError(f"{option} {item}: expected {usage}")
+        if name in out:
+            raise ValueError(f"{option} {name} given twice")
+        out[name] = vals
+    return out
+
+
+def parse_sweep(items: Iterable[str]) -> dict[str, list[int]]:
+    """``["fixation_threshold=50,60,70", "retention_ms=4000,8000"]`` -> {name: [values]} (in the
+    order given; a name given twice is an error). The names must be #consts of the KB
+    (situ.kb.UnknownConstant, a ValueError, names the close ones)."""
+    sweep = parse_value_lists(items, "--sweep", "NAME=V1,V2,... (integers)")
+    for name, vals in sweep.items():
         if len(set(vals)) != len(vals):
-            raise ValueError(f"--sweep {item}: a value is repeated")
-        sweep[name] = vals
+            raise ValueError(f"--sweep {name}={','.join(map(str, vals))}: a value is repeated")
     from situ.kb import check_consts
 
     check_consts({name: vals[0] for name, vals in sweep.items()})

@@ -40,12 +40,7 @@ concern at the source boundary):
 
 from __future__ import annotations
 
-import hashlib
 import math
-import os
-import shutil
-import subprocess
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Sequence
@@ -73,7 +68,7 @@ class MapError(ValueError):
 def network_file(map_path: str | Path, cache_dir: str | Path | None = None) -> Path:
     """The SUMO network of a map: a ``.net.xml`` as it is, an OpenDRIVE ``.xodr`` converted by
     netconvert and cached by a hash of its bytes, the options and the netconvert version."""
-    from .sim.scenario import _sumo_env, cache_root, netconvert_binary
+    from .sim.scenario import netconvert_cached
 
     path = Path(map_path)
     if not path.is_file():
@@ -83,35 +78,11 @@ def network_file(map_path: str | Path, cache_dir: str | Path | None = None) -> P
         return path
     if not name.endswith(".xodr"):
         raise MapError(f"map {path}: expected an OpenDRIVE file (.xodr) or a SUMO network (.net.xml)")
-    binary = netconvert_binary()
-    env = _sumo_env()
-    version = subprocess.run([binary, "--version"], capture_output=True, text=True, env=env, check=True)
-    digest = hashlib.sha256()
-    digest.update(version.stdout.splitlines()[0].encode() if version.stdout else b"")
-    digest.update(" ".join(NETCONVERT_OPTIONS).encode())
-    digest.update(path.read_bytes())
-    root = Path(cache_dir) if cache_dir is not None else cache_root()
-    out_dir = root / f"map-{digest.hexdigest()[:16]}"
-    net = out_dir / (path.name[:-5] + ".net.xml")
-    if net.exists():
-        return net
-    root.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix="build-", dir=root))
     try:
-        cmd = [binary, "--opendrive-files", str(path.resolve()), *NETCONVERT_OPTIONS,
-               "--output-file", str(tmp / net.name)]
-        done = subprocess.run(cmd, capture_output=True, text=True, env=env)
-        if done.returncode != 0:
-            raise MapError(f"map {path}: netconvert failed ({done.returncode}): {done.stderr.strip()}")
-        try:
-            os.replace(tmp, out_dir)
-        except OSError:   # another process built it first
-            if not net.exists():
-                raise
-    finally:
-        if tmp.exists():
-            shutil.rmtree(tmp, ignore_errors=True)
-    return net
+        return netconvert_cached(["--opendrive-files", str(path.resolve())], NETCONVERT_OPTIONS, [path.read_bytes()],
+                                 "map", path.name[:-5] + ".net.xml", cache_dir)
+    except RuntimeError as err:
+        raise MapError(f"map {path}: {err}") from None
 
 
 # ---------------------------------------------------------------------------

@@ -54,6 +54,20 @@ class _Formatter(string.Formatter):
             return str(value)
 
 
+def read_templates(path: Path, section: str, error: type[Exception]) -> tuple[dict[str, str], dict[str, str]]:
+    """(the [section] templates, the [words]) of a template file (INI, `=` only, keys as written);
+    a malformed file or a missing section raises `error` naming the file."""
+    parser = configparser.ConfigParser(interpolation=None, delimiters=("=",))
+    parser.optionxform = str
+    try:
+        parser.read(path, encoding="utf-8")
+    except configparser.Error as err:
+        raise error(f"{path}: {err}") from None
+    if not parser.has_section(section):
+        raise error(f"{path}: no [{section}] section")
+    return dict(parser.items(section)), (dict(parser.items("words")) if parser.has_section("words") else {})
+
+
 class Messages:
     """The templates of one language."""
 
@@ -63,16 +77,7 @@ class Messages:
         if not self.path.exists():
             raise MessageError(f"no message templates for language {language!r} ({self.path}); "
                                f"available: {', '.join(languages()) or 'none'}")
-        parser = configparser.ConfigParser(interpolation=None, delimiters=("=",))
-        parser.optionxform = str
-        try:
-            parser.read(self.path, encoding="utf-8")
-        except configparser.Error as err:
-            raise MessageError(f"{self.path}: {err}") from None
-        if not parser.has_section("messages"):
-            raise MessageError(f"{self.path}: no [messages] section")
-        self.templates = dict(parser.items("messages"))
-        self.words = dict(parser.items("words")) if parser.has_section("words") else {}
+        self.templates, self.words = read_templates(self.path, "messages", MessageError)
         self._format = _Formatter(self.words)
 
     def template(self, kind: str, causes: list[dict]) -> tuple[str | None, dict]:

@@ -21,9 +21,7 @@ at its freeze frames. Nothing here knows a query's name: queries, levels and ans
 
 from __future__ import annotations
 
-import configparser
 import csv
-import itertools
 import math
 import os
 import string
@@ -36,6 +34,7 @@ from pathlib import Path
 from typing import Any, Iterable
 
 from .kb import kb_constants, kb_dir
+from .messages import read_templates
 
 SHEET_COLUMNS = ["drive", "t", "query", "level", "question", "truth", "predicted"]
 ANSWER_COLUMNS = ["participant", "drive", "t", "query", "answer"]
@@ -133,16 +132,7 @@ class Questions:
             found = sorted(p.stem for p in self.path.parent.glob("*.ini"))
             raise SagatError(f"no SAGAT questions for language {language!r} ({self.path}); "
                              f"available: {', '.join(found) or 'none'}")
-        parser = configparser.ConfigParser(interpolation=None, delimiters=("=",))
-        parser.optionxform = str
-        try:
-            parser.read(self.path, encoding="utf-8")
-        except configparser.Error as err:
-            raise SagatError(f"{self.path}: {err}") from None
-        if not parser.has_section("questions"):
-            raise SagatError(f"{self.path}: no [questions] section")
-        self.templates = dict(parser.items("questions"))
-        self.words = dict(parser.items("words")) if parser.has_section("words") else {}
+        self.templates, self.words = read_templates(self.path, "questions", SagatError)
         self.fields = template_fields(consts)
         self._format = _Fields()
 
@@ -527,29 +517,24 @@ def score(inputs: Iterable[str | os.PathLike], answers_path: str | os.PathLike, 
 
 
 def parse_grid(items: Iterable[str]) -> dict[str, list[int]]:
-    """--grid NAME=V1,V2,... (repeatable) -> {NAME: [V1, V2, ...]}."""
-    grid: dict[str, list[int]] = {}
-    for item in items:
-        name, sep, values = item.partition("=")
-        name = name.strip()
-        try:
-            vals = [int(v) for v in values.split(",") if v.strip()]
-        except ValueError:
-            raise SagatError(f"--grid {item}: expected NAME=INTEGER,INTEGER,...") from None
-        if not sep or not name or not vals:
-            raise SagatError(f"--grid {item}: expected NAME=INTEGER,INTEGER,...")
-        if name in grid:
-            raise SagatError(f"--grid {name} given twice")
-        grid[name] = vals
+    """--grid NAME=V1,V2,... (repeatable) -> {NAME: [V1, V2, ...]} (batch.parse_value_lists)."""
+    from .batch import parse_value_lists
+
+    try:
+        grid = parse_value_lists(items, "--grid", "NAME=INTEGER,INTEGER,...")
+    except ValueError as err:
+        raise SagatError(str(err)) from None
     if not grid:
         raise SagatError("fit needs at least one --grid NAME=V1,V2,...")
     return grid
 
 
 def grid_points(grid: dict[str, list[int]], fixed: dict[str, int] | None = None) -> list[dict[str, int]]:
-    """Every combination of the grid's values (the first name varies slowest), with the fixed consts."""
-    names = list(grid)
-    return [{**(fixed or {}), **dict(zip(names, combo))} for combo in itertools.product(*(grid[n] for n in names))]
+    """Every combination of the grid's values (the first name varies slowest, batch.sweep_settings),
+    with the fixed consts."""
+    from .batch import sweep_settings
+
+    return [{**(fixed or {}), **point} for point in sweep_settings(grid)]
 
 
 def _better(a: dict, b: dict | None) -> bool:

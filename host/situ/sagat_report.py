@@ -13,12 +13,12 @@ behind a ``--sagat SUMMARY.csv`` option) before ``</body>``.
 
 from __future__ import annotations
 
-import base64
 import csv
 import html
-import io
 import os
 from pathlib import Path
+
+from .report import _plt, _png   # the report's figure style
 
 _CSS = ("body{font-family:system-ui,sans-serif;margin:2em;max-width:72em}table{border-collapse:collapse}"
         "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}th{background:#f4f4f4}"
@@ -37,25 +37,6 @@ def _num(v) -> float | None:
         return float(v)
     except (TypeError, ValueError):
         return None
-
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg", force=True)
-    import matplotlib.pyplot as plt
-
-    plt.rcParams.update({"font.size": 9, "axes.titlesize": 10, "figure.dpi": 100,
-                         "axes.spines.top": False, "axes.spines.right": False})
-    return plt
-
-
-def _png(fig) -> str:
-    plt = _plt()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight", metadata={"Software": None})
-    plt.close(fig)
-    return base64.b64encode(buf.getvalue()).decode("ascii")
 
 
 def _figure(png: str, caption: str) -> str:

@@ -83,38 +83,40 @@ def _sumo_env() -> dict[str, str]:
 
 
 def build_network(scenario_dir: Path | str = SCENARIO_DIR, cache_dir: Path | str | None = None) -> Path:
-    """Build (or reuse) the scenario's ``.net.xml`` and return its path.
-
-    The output directory name is a hash of the node/edge/connection files, the netconvert
-    options and the netconvert version, so an edited source file triggers a rebuild. The build
-    writes into a temporary directory first and renames it, so concurrent builds are safe.
-    """
+    """Build (or reuse) the scenario's ``.net.xml`` and return its path (see netconvert_cached)."""
     scenario_dir = Path(scenario_dir)
+    inputs = ["--node-files", str(scenario_dir / NET_SOURCES[0]),
+              "--edge-files", str(scenario_dir / NET_SOURCES[1]),
+              "--connection-files", str(scenario_dir / NET_SOURCES[2])]
+    key = [part for name in NET_SOURCES for part in (name.encode(), (scenario_dir / name).read_bytes())]
+    return netconvert_cached(inputs, NETCONVERT_OPTIONS, key, "sumo-net", NET_FILE, cache_dir)
+
+
+def netconvert_cached(inputs: list[str], options: list[str], key: list[bytes], prefix: str, net_name: str,
+                      cache_dir: Path | str | None = None) -> Path:
+    """Run netconvert on `inputs` (its input options) into the cache, or reuse an earlier run.
+
+    The output directory name is a hash of the netconvert version, the options and `key` (the
+    inputs' bytes), so an edited input triggers a rebuild. The build writes into a temporary
+    directory first and renames it, so concurrent builds are safe. Raises RuntimeError with
+    netconvert's messages when it fails."""
     binary = netconvert_binary()
     env = _sumo_env()
     version = subprocess.run([binary, "--version"], capture_output=True, text=True, env=env, check=True)
     digest = hashlib.sha256()
     digest.update(version.stdout.splitlines()[0].encode() if version.stdout else b"")
-    digest.update(" ".join(NETCONVERT_OPTIONS).encode())
-    for name in NET_SOURCES:
-        digest.update(name.encode())
-        digest.update((scenario_dir / name).read_bytes())
+    digest.update(" ".join(options).encode())
+    for part in key:
+        digest.update(part)
     root = Path(cache_dir) if cache_dir is not None else cache_root()
-    out_dir = root / f"sumo-net-{digest.hexdigest()[:16]}"
-    net = out_dir / NET_FILE
+    out_dir = root / f"{prefix}-{digest.hexdigest()[:16]}"
+    net = out_dir / net_name
     if net.exists():
         return net
     root.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix="build-", dir=root))
     try:
-        cmd = [
-            binary,
-            "--node-files", str(scenario_dir / NET_SOURCES[0]),
-            "--edge-files", str(scenario_dir / NET_SOURCES[1]),
-            "--connection-files", str(scenario_dir / NET_SOURCES[2]),
-            *NETCONVERT_OPTIONS,
-            "--output-file", str(tmp / NET_FILE),
-        ]
+        cmd = [binary, *inputs, *options, "--output-file", str(tmp / net_name)]
         done = subprocess.run(cmd, capture_output=True, text=True, env=env)
         if done.returncode != 0:
             raise RuntimeError(f"netconvert failed ({done.returncode}): {done.stderr.strip()}")
