@@ -27,17 +27,9 @@ naive_gap(gap(A,B)) :- naive_at(A,L,XA), naive_at(B,L,XB), XA < XB, not between(
 def frame_facts(vehicles: int) -> list[clingo.Symbol]:
     road, frames = _frames(scene_records(vehicles, 12))
     assessor = Assessor(road=road)
-    captured = []
-    solve = assessor.reasoner.solve
-
-    def capture(facts, budget=None):
-        captured[:] = facts
-        return solve(facts, budget)
-
-    assessor.reasoner.solve = capture
     for frame in frames:
         assessor.step(frame)
-    return list(captured)
+    return list(assessor.facts)
 
 
 def ground_ms(program: str, facts, repeat: int = 7) -> float:

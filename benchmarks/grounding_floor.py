@@ -30,7 +30,6 @@ from clingodl import ClingoDLTheory
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "host"))
 
-from situ import reasoner as reasoner_module  # noqa: E402
 from situ.bench import _frames, scene_records  # noqa: E402
 from situ.config import Config  # noqa: E402
 from situ.kb import kb_dir, rewritten_statements  # noqa: E402
@@ -106,19 +105,10 @@ def recorded_facts(vehicles: int, frames: int) -> list[list[clingo.Symbol]]:
     """The facts of every frame, as the pipeline hands them to the reasoner."""
     road, fs = _frames(scene_records(vehicles, frames))
     log: list[list[clingo.Symbol]] = []
-    original = reasoner_module.Reasoner.solve
-
-    def recording(self, facts, budget_s=None):
-        log.append(list(facts))
-        return original(self, facts, budget_s)
-
-    reasoner_module.Reasoner.solve = recording
-    try:
-        assessor = Assessor(config=Config(), road=road)
-        for frame in fs:
-            assessor.step(frame)
-    finally:
-        reasoner_module.Reasoner.solve = original
+    assessor = Assessor(config=Config(), road=road)
+    for frame in fs:
+        assessor.step(frame)
+        log.append(list(assessor.facts))
     return log
 
 

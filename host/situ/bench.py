@@ -154,21 +154,14 @@ def run_pipeline(road: Road, frames, config: Config, capture: list | None = None
     """The full pipeline frame by frame; with `capture`, the facts of CLI_FRAMES are appended to it."""
     assessor = Assessor(config=config, road=road)
     per_frame, stages = [], {k: [] for k in STAGES}
-    if capture is not None:
-        solve = assessor.reasoner.solve
-
-        def capturing(facts, budget=None):
-            if len(per_frame) in CLI_FRAMES:
-                capture.append(list(facts))
-            return solve(facts, budget)
-
-        assessor.reasoner.solve = capturing
     for i, frame in enumerate(frames):
         # the ground program's size, read from clingo's statistics (a few ms) on the last frame only
         assessor.reasoner.statistics = i == len(frames) - 1
         t0 = time.perf_counter()
         assessor.step(frame)
         per_frame.append(time.perf_counter() - t0)
+        if capture is not None and i in CLI_FRAMES:
+            capture.append(list(assessor.facts))
         for k in stages:
             stages[k].append(assessor.timings[k])
     warm = per_frame[WARM_UP:] or per_frame

@@ -21,6 +21,7 @@ from __future__ import annotations
 import multiprocessing as mp
 import os
 import traceback
+from collections import deque
 from pathlib import Path
 
 from .config import Config
@@ -105,6 +106,12 @@ def _serve(conn, config: Config, source: str, state) -> None:
             kind, payload = conn.recv()
         except (EOFError, OSError, KeyboardInterrupt):   # the parent went away
             return
+        if kind == "next" and failed is None:   # records of IsolatedAssessor.stream, until another message
+            kind, payload = _stream(conn, assessor, payload)
+            if kind is None:
+                return
+        if kind == "end":           # the end of a stream (answered): no answer of its own
+            continue
         if failed is not None:      # the assessor could not start: say so to every request
             if kind == "stop":
                 return
@@ -128,6 +135,41 @@ def _serve(conn, config: Config, source: str, state) -> None:
             return
 
 
+def _stream(conn, assessor, first):
+    """Assess the records of "next" messages pipelined (Assessor.stream), one answer per record in
+    order; return the first other message, (None, None) when the parent went away."""
+    after: list = []
+
+    def records():
+        payload = first
+        while True:
+            yield payload
+            try:
+                kind, payload = conn.recv()
+            except (EOFError, OSError, KeyboardInterrupt):
+                after.append((None, None))
+                return
+            if kind != "next":
+                after.append((kind, payload))
+                return
+
+    source = records()
+    while not after:
+        try:
+            for _, result, text in assessor.stream(source):
+                conn.send(("ok", (result, text, resident_mb())))
+        except FrameError as err:     # answered; the next records go on in a new stream
+            conn.send(("frame_error", err))
+        except Exception:  # noqa: BLE001 - reported in the parent with the child's traceback
+            conn.send(("error", traceback.format_exc()))
+            for _ in source:          # the records in flight: the parent stops at the error
+                pass
+    return after[0]
+
+
+_NONE = object()
+
+
 class IsolatedAssessor:
     """Like Assessor.feed, with the work done in a child process recycled every `recycle_every` frames
     or when its resident memory passes `max_rss_mb` (None: no limit)."""
@@ -142,6 +184,10 @@ class IsolatedAssessor:
         self.recycles = 0
         self._context = mp.get_context("spawn")
         self._since = 0
+        self._in_flight: deque = deque()   # records sent by stream(), not answered yet
+        self._ended = False                # "end" sent after the last of them
+        self._waiting = _NONE              # the next record, read from the source, not sent yet
+        self._unreadable: FrameError | None = None   # the source's error, due after those in flight
         self._start(None)
 
     def _start(self, state) -> None:
@@ -152,13 +198,25 @@ class IsolatedAssessor:
         child.close()
 
     def _call(self, kind, payload=None):
+        self._send(kind, payload)
+        return self._answer()
+
+    def _send(self, kind, payload) -> None:
         try:
             self._conn.send((kind, payload))
-            status, value = self._conn.recv()
         except (EOFError, OSError) as err:   # BrokenPipeError, ConnectionResetError: the child is gone
-            self._process.join(timeout=5)
-            code = self._process.exitcode
-            raise AssessorDied(f"the assessor process ended unexpectedly (exit code {code})") from err
+            self._died(err)
+
+    def _died(self, err):
+        self._process.join(timeout=5)
+        code = self._process.exitcode
+        raise AssessorDied(f"the assessor process ended unexpectedly (exit code {code})") from err
+
+    def _answer(self):
+        try:
+            status, value = self._conn.recv()
+        except (EOFError, OSError) as err:
+            self._died(err)
         if status == "frame_error":
             raise value
         if status == "kb_error":
@@ -176,8 +234,64 @@ class IsolatedAssessor:
             self._since += 1
         return result
 
+    #: records sent ahead to the child by stream(): it reads frame t+1 while it drains frame t
+    WINDOW = 2
+
+    def _due(self) -> bool:
+        """Whether the child is due to be replaced (frames or memory)."""
+        over_memory = self.max_rss_mb is not None and self.child_rss_mb > self.max_rss_mb
+        return self._since + len(self._in_flight) >= self.recycle_every or (over_memory and self._since > 0)
+
+    def stream(self, records):
+        """Like Assessor.stream, in the child: (record, assessment, JSON) per record, pipelined
+        (WINDOW records ahead), the child replaced as feed() replaces it, before the record
+        after the ones in flight. A FrameError comes after the assessments before it; a new
+        stream() goes on with the records in flight."""
+        records = iter(records)
+        while True:
+            while self._unreadable is None and len(self._in_flight) < self.WINDOW:
+                if self._waiting is _NONE:
+                    try:
+                        self._waiting = next(records)
+                    except StopIteration:
+                        break
+                    except FrameError as err:    # the source's: after the records in flight
+                        self._unreadable = err
+                        break
+                if self._due():
+                    if self._in_flight:          # their answers first
+                        break
+                    self.recycle()
+                self._send("next", self._waiting)
+                self._in_flight.append(self._waiting)
+                self._ended = False
+                self._waiting = _NONE
+            if not self._in_flight:
+                if self._unreadable is not None:
+                    err, self._unreadable = self._unreadable, None
+                    raise err
+                return
+            if len(self._in_flight) < self.WINDOW:
+                self._end_stream()       # no record follows for now: the child answers the last one
+            record = self._in_flight.popleft()
+            result, text, self.child_rss_mb = self._answer()   # a FrameError raises here, in order
+            if result is not None:
+                self._since += 1
+            yield record, result, text
+
+    def _end_stream(self) -> None:
+        """Tell the child that no record follows: it holds the last record's answer back until it
+        has the next record (the next frame grounds while this one drains), or this."""
+        if self._in_flight and not self._ended:
+            self._send("end", None)
+            self._ended = True
+
     def recycle(self) -> None:
         """Hand the state to a fresh child process and let the old one go."""
+        self._end_stream()
+        while self._in_flight:          # the answers still due (stream())
+            self._in_flight.popleft()
+            self._answer()
         state = self._call("snapshot")
         self._stop()
         self._start(state)

@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import sys
 import time
-from dataclasses import replace
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, replace
 from typing import Iterable, Iterator
 
 import clingo
@@ -22,7 +23,17 @@ from .kb import check_consts
 from .memory import Memory
 from .messages import Messages
 from .perception import Perception
-from .reasoner import Late, Reasoner
+from .reasoner import Late, Model, Reasoner
+
+
+@dataclass
+class Pending:
+    """A frame reasoned but not drained yet: its model and what draining it needs."""
+    frame: Frame
+    model: Model
+    remembered: list
+    host_before: float       # seconds: perception, memory, facts
+    carry: float             # seconds: the state carried to the next frame
 
 
 class Assessor:
@@ -43,6 +54,7 @@ class Assessor:
         self.previous_frame: int | None = None
         self.previous_t: float | None = None
         self.last: Assessment | None = None
+        self.facts: list[clingo.Symbol] = []   # the input facts of the frame reasoned last
         self.frames_seen = 0          # frame records fed (numbering of the input)
         self.timings: dict[str, float] = {}
         self.sizes: dict[str, int] = {}
@@ -51,20 +63,21 @@ class Assessor:
 
     def feed(self, record: dict) -> Assessment | None:
         """Take one record (CONTRACT.md dict): a road line sets the road, a frame is assessed."""
-        if is_road_record(record):
-            if self.frames_seen:
-                raise FrameError(self.source, self.frames_seen, "road", "the road line must come before the frames")
-            self.road = parse_road(record, source=self.source)
-            return None
-        index = self.frames_seen
-        self.frames_seen += 1
-        frame = parse_frame(record, source=self.source, index=index, road=self.road, previous_t=self.previous_t)
-        return self.step(frame)
+        frame = self._frame_of(record)
+        return None if frame is None else self.step(frame)
 
     # -- frames ------------------------------------------------------------
 
     def step(self, frame: Frame) -> Assessment:
         """Assess one validated frame."""
+        pending = self._reason(frame)
+        return self._late(frame) if pending is None else self._finish(pending)
+
+    def _reason(self, frame: Frame, loaded=None, before_ground=None) -> Pending | None:
+        """Perception, memory, facts, grounding and solving of one frame, and the state carried to
+        the next: everything the next frame needs. The assessment itself is drained by _finish
+        (on another thread in stream()). None: the frame was late (see _late).
+        `before_ground` is called once the facts are made, just before clingo grounds them."""
         if self.previous_t is not None and frame.t <= self.previous_t:
             raise FrameError(self.source, frame.index, "t", f"timestamps must increase: {frame.t} after {self.previous_t}")
         t0 = time.perf_counter()
@@ -73,30 +86,116 @@ class Assessor:
         remembered = self.memory.rows()
         facts = frame_symbols(frame, self.road, frame.index, self.previous_frame, remembered,
                               fixations, self.carried, self.symbols, self.previous_t)
+        self.facts = facts
         t1 = time.perf_counter()
+        if before_ground is not None:
+            before_ground()
         budget = None if self.config.budget_ms is None else self.config.budget_ms / 1000 - (t1 - t0)
         try:
-            model = self.reasoner.solve(facts, budget)
+            model = self.reasoner.solve(facts, budget, loaded=loaded, keep=loaded is not None)
         except Late:
-            return self._late(frame)
+            return None
         t2 = time.perf_counter()
+        self._carry(model, frame)
+        self.previous_frame = frame.index
+        self.previous_t = frame.t
+        t3 = time.perf_counter()
+        return Pending(frame, model, remembered, host_before=t1 - t0, carry=t3 - t2)
+
+    def _finish(self, pending: "Pending") -> Assessment:
+        """The assessment of a reasoned frame, drained from its model."""
+        t0 = time.perf_counter()
+        frame, model = pending.frame, pending.model
         dimensions = {v.id: (v.dimension[0], v.dimension[1]) for v in frame.vehicles}
         dimensions[frame.ego.id] = (frame.ego.dimension[0], frame.ego.dimension[1])
-        for row in remembered:
+        for row in pending.remembered:
             dimensions.setdefault(row.id, (row.length, row.width))
         assessment = drain(model, frame.index, frame.t, frame.ego.id, dimensions, self.messages)
-        self._carry(model, frame)
-        t3 = time.perf_counter()
+        free = model.release()
+        t1 = time.perf_counter()
         tm = model.timings
         # host_before: perception, memory, facts; load/ground/solve/free: clingo's work on the
         # frame's program; drain: copying the model out, the assessment, carrying the state
-        self.timings = {"host_before": t1 - t0 + tm["facts"], "load": tm["load"], "ground": tm["ground"],
-                        "solve": tm["solve"], "free": tm["free"], "drain": t3 - t2 + tm["extract"]}
+        self.timings = {"host_before": pending.host_before + tm["facts"], "load": tm["load"],
+                        "ground": tm["ground"], "solve": tm["solve"], "free": tm["free"] + free,
+                        "drain": t1 - t0 - free + tm["extract"] + pending.carry}
         self.sizes = model.sizes
-        self.previous_frame = frame.index
-        self.previous_t = frame.t
         self.last = assessment
         return assessment
+
+    def stream(self, records: Iterable[dict]) -> Iterator[tuple[dict, Assessment | None, str | None]]:
+        """Assess records in order, pipelined: (record, assessment, its JSON) for each record, with
+        None for a road line. While clingo grounds and solves frame t+1 (it lets go of Python's
+        lock), a worker thread drains frame t, writes its JSON, frees its program and loads the
+        Control for the next frame; the output is the same as feed() record by record.
+
+        A bad record (or a record the source cannot read) raises its FrameError after the
+        assessments of the records before it; a new stream() goes on from there (the state is
+        the Assessor's)."""
+        with ThreadPoolExecutor(max_workers=1, thread_name_prefix="situ-drain") as worker:
+            loading = worker.submit(self.reasoner.load)
+            queued = None        # (record, Pending): reasoned, not drained yet
+
+            def finish(item):
+                record, pending = item
+                assessment = self._finish(pending)
+                return record, assessment, assessment.to_json()
+
+            def start_drain():   # the previous frame drains while this one grounds
+                if queued is not None:
+                    started.append(worker.submit(finish, queued))
+                started.append(worker.submit(self.reasoner.load))
+
+            records = iter(records)
+            try:
+                while True:
+                    try:
+                        record = next(records)
+                        frame = self._frame_of(record)
+                    except StopIteration:
+                        break
+                    except FrameError:
+                        if queued is not None:       # the frames before it come out first
+                            yield finish(queued)
+                            queued = None
+                        raise
+                    if frame is None:                # the road line
+                        yield record, None, None
+                        continue
+                    started: list = []
+                    loaded, loading = loading.result(), None
+                    try:
+                        pending = self._reason(frame, loaded, before_ground=start_drain)
+                    finally:
+                        del loaded
+                        if not started:              # it failed before grounding
+                            start_drain()
+                        loading = started[-1]
+                        if queued is not None:       # what was computed comes out, error or not
+                            yield started[0].result()
+                            queued = None
+                    if pending is None:              # late: the previous assessment, stale
+                        stale = self._late(frame)
+                        yield record, stale, stale.to_json()
+                    else:
+                        queued = (record, pending)
+                if queued is not None:
+                    yield finish(queued)
+                    queued = None
+            finally:
+                if loading is not None:
+                    loading.cancel()
+
+    def _frame_of(self, record: dict) -> Frame | None:
+        """The validated frame of a record, or None for the road line (which sets the road)."""
+        if is_road_record(record):
+            if self.frames_seen:
+                raise FrameError(self.source, self.frames_seen, "road", "the road line must come before the frames")
+            self.road = parse_road(record, source=self.source)
+            return None
+        index = self.frames_seen
+        self.frames_seen += 1
+        return parse_frame(record, source=self.source, index=index, road=self.road, previous_t=self.previous_t)
 
     def _carry(self, model, frame: Frame) -> None:
         """Keep the fluents for the next frame and bring the memory in line with the KB: a filter
@@ -173,7 +272,16 @@ def assess_records(records: Iterable[dict], *, source: str = "<input>", config: 
     With recycle_every, the assessor runs in a child process that is replaced (its state handed
     over) every that many frames: clingo never frees a symbol, so a long run in one process grows
     by the symbols of every frame (see isolated.py). The child is also replaced as soon as its
-    resident memory passes max_rss_mb."""
+    resident memory passes max_rss_mb. The frames are assessed pipelined (Assessor.stream)."""
+    for _, assessment, _ in assessed_records(records, source=source, config=config, skip_bad=skip_bad,
+                                             on_skip=on_skip, recycle_every=recycle_every, max_rss_mb=max_rss_mb):
+        yield assessment
+
+
+def assessed_records(records: Iterable[dict], *, source: str = "<input>", config: Config | None = None,
+                     skip_bad: bool = False, on_skip=None, recycle_every: int | None = None,
+                     max_rss_mb: float | None = 1024.0) -> Iterator[tuple[dict, Assessment, str]]:
+    """Like assess_records, each frame as (its record, its assessment, the assessment's JSON line)."""
     if recycle_every:
         from .isolated import IsolatedAssessor
         assessor = IsolatedAssessor(config=config, source=source, recycle_every=recycle_every, max_rss_mb=max_rss_mb)
@@ -181,33 +289,21 @@ def assess_records(records: Iterable[dict], *, source: str = "<input>", config: 
         assessor = Assessor(config=config, source=source)
     from .sources import unreadable_as_records   # an unreadable line keeps its frame number
 
+    records = iter(unreadable_as_records(records))
     try:
-        yield from _assess(assessor, iter(unreadable_as_records(records)), skip_bad, on_skip)
+        while True:
+            try:
+                for record, assessment, text in assessor.stream(records):
+                    if assessment is not None:
+                        yield record, assessment, text
+                return
+            except FrameError as err:
+                if not skip_bad:
+                    raise
+                (on_skip or _warn)(err)
     finally:
         if recycle_every:
             assessor.close()
-
-
-def _assess(assessor, records, skip_bad, on_skip):
-    while True:
-        try:
-            record = next(records)
-        except StopIteration:
-            return
-        except FrameError as err:   # unreadable line: nothing to feed
-            if not skip_bad:
-                raise
-            (on_skip or _warn)(err)
-            continue
-        try:
-            result = assessor.feed(record)
-        except FrameError as err:
-            if not skip_bad:
-                raise
-            (on_skip or _warn)(err)
-            continue
-        if result is not None:
-            yield result
 
 
 def _warn(err: Exception) -> None:

@@ -2,7 +2,9 @@
 
 Each frame gets a fresh clingo.Control (about 0.1 ms): the KB's statements
 (parsed once per process, see kb.py) are added, the frame's facts go in through the
-backend as symbols, the program is grounded and solved once. The domain
+backend as symbols, the program is grounded and solved once. A pipelined host
+(Assessor.stream) loads the next frame's Control and frees the last one on another
+thread while a frame grounds (`load`, `Model.release`). The domain
 heuristic makes the first model hold every possible lane change (each has its
 own difference-logic variable, so they are independent), so optimisation is
 switched off here; the KB's #maximize serves the command line.
@@ -39,9 +41,31 @@ class Model:
     assignment: dict[clingo.Symbol, int]
     timings: dict[str, float] = field(default_factory=dict)   # seconds per stage
     sizes: dict[str, int] = field(default_factory=dict)       # ground program size
+    program: tuple | None = field(default=None, repr=False)   # the Control, kept by solve(keep=True)
 
     def get(self, name: str) -> list[list[clingo.Symbol]]:
         return self.atoms.get(name, [])
+
+    def release(self) -> float:
+        """Free the frame's program kept by solve(keep=True); the seconds it took."""
+        t0 = time.perf_counter()
+        self.program = None
+        return time.perf_counter() - t0
+
+
+class Loaded:
+    """A fresh Control with the KB's statements added (Reasoner.load), ready for a frame's facts."""
+
+    def __init__(self, args: Sequence[str], statements: Sequence[ast.AST]):
+        t0 = time.perf_counter()
+        self.theory = ClingoDLTheory()
+        self.control = clingo.Control(args)
+        self.theory.register(self.control)
+        with ast.ProgramBuilder(self.control) as builder:
+            add = builder.add
+            for statement in statements:
+                add(statement)
+        self.seconds = time.perf_counter() - t0
 
 
 class Reasoner:
@@ -51,15 +75,21 @@ class Reasoner:
         self.statements = statements if statements is not None else rewritten_statements(host_show=True)
         self.statistics = statistics
 
-    def solve(self, facts: Sequence[clingo.Symbol], budget_s: float | None = None) -> Model:
+    def load(self) -> Loaded:
+        """A Control with the KB, for one frame (solve(loaded=...)); thread-safe, so it can be
+        made ahead, while another frame grounds."""
+        return Loaded(self.args, self.statements)
+
+    def solve(self, facts: Sequence[clingo.Symbol], budget_s: float | None = None,
+              loaded: Loaded | None = None, keep: bool = False) -> Model:
+        """Ground and solve one frame's facts, in `loaded` (else a Control loaded now). With keep,
+        the model holds the Control until Model.release() (to free it on another thread)."""
         t0 = time.perf_counter()
-        theory = ClingoDLTheory()
-        ctl = clingo.Control(self.args)
-        theory.register(ctl)
-        with ast.ProgramBuilder(ctl) as builder:
-            add = builder.add
-            for statement in self.statements:
-                add(statement)
+        if loaded is None:        # loaded now: its time counts against the budget
+            loaded = self.load()
+        load_s = loaded.seconds
+        theory, ctl = loaded.theory, loaded.control
+        del loaded
         t_load = time.perf_counter()
         with ctl.backend() as backend:
             add_atom, add_rule = backend.add_atom, backend.add_rule
@@ -106,8 +136,10 @@ class Reasoner:
             stats = ctl.statistics["problem"]["lp"]
             model.sizes = {"atoms": int(stats["atoms"]), "rules": int(stats["rules"])}
         t4 = time.perf_counter()
-        del ctl, theory         # "free": clingo releases the frame's program
+        if keep:
+            model.program = (ctl, theory)
+        del ctl, theory         # "free": clingo releases the frame's program (unless kept)
         t5 = time.perf_counter()
-        model.timings = {"load": t_load - t0, "facts": t1 - t_load, "ground": t2 - t1,
+        model.timings = {"load": load_s, "facts": t1 - t_load, "ground": t2 - t1,
                          "solve": t3 - t2 - extract[0], "extract": extract[0], "free": t5 - t4}
         return model

@@ -114,14 +114,6 @@ def run(args) -> int:
     if args.frame < 0:
         print(f"situ explain: --frame {args.frame}: frames are numbered from 0", file=sys.stderr)
         return 2
-    captured: list = []
-    solve = assessor.reasoner.solve
-
-    def capture(facts, budget=None):
-        captured[:] = facts
-        return solve(facts, budget)
-
-    assessor.reasoner.solve = capture
     found = None
     try:
         for record in read_records(args.recording):
@@ -139,5 +131,5 @@ def run(args) -> int:
         print(f"situ explain: {args.recording} has no frame {args.frame} "
               f"(it has {assessor.frames_seen}, numbered from 0)", file=sys.stderr)
         return 1
-    sys.stdout.write(account(found, full_model(captured, config.consts), args.atoms))
+    sys.stdout.write(account(found, full_model(assessor.facts, config.consts), args.atoms))
     return 0

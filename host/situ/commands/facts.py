@@ -38,15 +38,7 @@ def run(args) -> int:
     if args.frame < 0:
         print(f"situ facts: --frame {args.frame}: frames are numbered from 0", file=sys.stderr)
         return 2
-    captured = []
     assessor = Assessor(source=args.recording)
-    solve = assessor.reasoner.solve
-
-    def capture(facts, budget=None):
-        captured[:] = facts
-        return solve(facts, budget)
-
-    assessor.reasoner.solve = capture
     try:
         for record in read_records(args.recording):
             result = assessor.feed(record)
@@ -62,7 +54,7 @@ def run(args) -> int:
     except (OSError, BagError) as err:
         print(f"situ facts: {err}", file=sys.stderr)
         return 2
-    text = f"% facts of frame {args.frame} of {args.recording} (situ facts)\n" + "".join(f"{s}.\n" for s in captured)
+    text = f"% facts of frame {args.frame} of {args.recording} (situ facts)\n" + "".join(f"{s}.\n" for s in assessor.facts)
     if args.out:
         try:
             with open(args.out, "w", encoding="utf-8") as f:

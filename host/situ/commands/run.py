@@ -47,14 +47,12 @@ def parse_consts(items: list[str]) -> dict[str, int]:
     return consts
 
 
-class _Tap:
-    """Passes the records on to the assessor and remembers the last frame record for the sinks
-    (the assessor yields each frame's assessment before it takes the next record)."""
+class _Roads:
+    """Passes the records on to the assessor; a road line also goes to the sinks at once."""
 
     def __init__(self, records, sinks):
         self.records = iter(records)
         self.sinks = sinks
-        self.last = None
 
     def __iter__(self):
         return self
@@ -64,8 +62,6 @@ class _Tap:
         if isinstance(record, dict) and "road" in record:
             for sink in self.sinks:
                 sink.write(record, None)
-        else:
-            self.last = record
         return record
 
 
@@ -107,7 +103,7 @@ def kb_problem(config: Config) -> list[str] | None:
 
 def run(args) -> int:
     from ..isolated import AssessorDied, KBError
-    from ..pipeline import assess_records
+    from ..pipeline import assessed_records
     from ..sinks import open_sinks
     from ..sinks.foxglove_live import LiveViewError
     from ..sources import read_records, unreadable_as_records
@@ -150,15 +146,15 @@ def run(args) -> int:
     try:
         sinks = open_sinks(args)
         # an unreadable line stands in the stream for its frame: skipped, it keeps the numbering
-        tap = _Tap(unreadable_as_records(read_records(args.recording)), sinks)
-        for assessment in assess_records(tap, source=args.recording, config=config,
-                                         skip_bad=args.skip_bad, on_skip=on_skip,
-                                         recycle_every=args.recycle_every or None,
-                                         max_rss_mb=args.max_rss_mb):
-            out.write(assessment.to_json() + "\n")
+        records = _Roads(unreadable_as_records(read_records(args.recording)), sinks)
+        for record, assessment, text in assessed_records(records, source=args.recording, config=config,
+                                                         skip_bad=args.skip_bad, on_skip=on_skip,
+                                                         recycle_every=args.recycle_every or None,
+                                                         max_rss_mb=args.max_rss_mb):
+            out.write(text + "\n")
             out.flush()   # a later bad frame loses nothing already computed
             for sink in sinks:
-                sink.write(tap.last, assessment)
+                sink.write(record, assessment)
             frames += 1
             late += assessment.late
     except FrameError as err:
