@@ -43,8 +43,8 @@ def test_isolated_stream_recycles_and_changes_nothing(handmade_records, plain, r
 
 
 def test_drains_run_on_the_worker_while_the_next_frame_grounds(handmade_records, monkeypatch):
-    """The design in effect: every frame but the last drains on the worker thread, after the
-    next frame's facts are made (its solve starts before the drain is waited for)."""
+    """The design in effect: every frame but the last drains on the worker thread, and the stream
+    waits for frame t's drain only once frame t+1 has been solved."""
     import situ.pipeline as pipeline
 
     events = []
@@ -55,18 +55,21 @@ def test_drains_run_on_the_worker_while_the_next_frame_grounds(handmade_records,
         return drain(model, frame, *args)
 
     def tracing_solve(self, facts, *args, **kwargs):
+        model = solve(self, facts, *args, **kwargs)
         frame = next(s.arguments[0].number for s in facts if s.name == "now")
-        events.append(("solve", frame, threading.current_thread().name))
-        return solve(self, facts, *args, **kwargs)
+        events.append(("solved", frame, threading.current_thread().name))
+        return model
 
     monkeypatch.setattr(pipeline, "drain", tracing_drain)
     monkeypatch.setattr(pipeline.Reasoner, "solve", tracing_solve)
-    list(Assessor().stream(handmade_records[:12]))
+    for _, assessment, _ in Assessor().stream(handmade_records[:12]):
+        if assessment is not None:
+            events.append(("out", assessment.frame, threading.current_thread().name))
     drains = [(f, thread) for kind, f, thread in events if kind == "drain"]
     assert [f for f, _ in drains] == list(range(11))
     assert all(thread.startswith("situ-drain") for _, thread in drains[:-1])
-    for f in range(10):     # frame f+1's solve is under way before frame f's drain is done
-        assert events.index(("solve", f + 1, "MainThread")) < events.index(("drain", f, drains[f][1]))
+    for f in range(10):     # frame f comes out after frame f+1 is solved
+        assert events.index(("solved", f + 1, "MainThread")) < events.index(("out", f, "MainThread"))
 
 
 @pytest.mark.parametrize("isolated", [False, True])
