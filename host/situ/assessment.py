@@ -122,14 +122,16 @@ class View:
     ego_lane_change: dict | None = None    # the ego's change_lane event in this frame, structured
 
     def to_dict(self) -> dict:
+        # Gap, Relation and Position hold scalars only: their fields as they are, in order (what
+        # asdict gives, without its deep copy: a third of the JSON's cost at 200 vehicles)
         return {
             "entities": self.entities,
-            "gaps": [asdict(g) for g in self.gaps],
-            "relations": [asdict(r) for r in self.relations],
+            "gaps": [dict(vars(g)) for g in self.gaps],
+            "relations": [dict(vars(r)) for r in self.relations],
             "fluents": self.fluents,
             "events": self.events,
             "lane_changes": [c.to_dict() for c in self.lane_changes],
-            "positions": [asdict(p) for p in self.positions],
+            "positions": [dict(vars(p)) for p in self.positions],
             "ego_lane_change": self.ego_lane_change,
         }
 
