@@ -294,13 +294,17 @@ def _line(r: dict) -> str:
     return text
 
 
-#: The targets the summary checks (issue 8): figure -> (comparison, bound).
+#: The targets the summaries check (issue 8; issue 17: bench_e2e.summary): figure -> (comparison, bound).
 TARGETS = {
     "ratio_200_vs_20": ("<=", 12.0),     # time per frame at 200 vehicles / at 20 vehicles
     "fps_20": (">=", 300.0),             # frames per second at 20 vehicles
     "host_share_20": ("<=", 30.0),       # % of a frame outside clingo's work on the frame's program
     "fps_200": (">=", 30.0),             # frames per second at 200 vehicles
     "soak_growth": ("<=", 10.0),         # % RSS growth from 1,000 frames to the end of a soak
+    # issue 17, end to end (`situ run` on a recording, bench_e2e.py), attentive driver:
+    "fps_e2e_200": (">=", 30.0),         # frames per second at 200 vehicles, process start included
+    "fps_e2e_20": (">=", 100.0),         # frames per second at 20 vehicles, process start included
+    "p99_e2e_20": ("<=", 33.0),          # ms per frame (between output lines), 99th percentile, 20 vehicles
 }
 
 

@@ -1,24 +1,32 @@
-"""`situ bench`: per-frame cost of the full pipeline, the baseline and the clingo CLI floor."""
+"""`situ bench`: per-frame cost of the full pipeline, the baseline and the clingo CLI floor; with
+--e2e, `situ run` end to end (bench_e2e.py)."""
 
 from __future__ import annotations
 
 import json
+import os
 import platform
 import sys
 
 
 def register(sub) -> None:
     p = sub.add_parser("bench", help="benchmark the per-frame pipeline for 20..400 vehicles")
-    p.add_argument("--vehicles", type=int, nargs="+", default=[20, 50, 100, 200, 400])
-    p.add_argument("--frames", type=int, default=200, help="frames per vehicle count")
+    p.add_argument("--vehicles", type=int, nargs="+",
+                   help="vehicle counts (default 20 50 100 200 400; 20 200 with --e2e)")
+    p.add_argument("--frames", type=int, help="frames per vehicle count (default 200; 300 with --e2e)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--attentive", action="store_true",
                    help="an attentive driver: every vehicle fixated every 4 frames, so the driver view is as large as the world")
     p.add_argument("--no-baseline", action="store_true", help="skip the straightforward baseline")
     p.add_argument("--no-cli", action="store_true", help="skip the clingo command-line floor")
     p.add_argument("--json", help="also write the figures as JSON to this file")
-    p.add_argument("--soak", type=int, metavar="FRAMES",
-                   help="instead: a long run of FRAMES frames (e.g. 100000); prints the RSS at 1,000 frames and after")
+    instead = p.add_mutually_exclusive_group()
+    instead.add_argument("--soak", type=int, metavar="FRAMES",
+                         help="instead: a long run of FRAMES frames (e.g. 100000); prints the RSS at 1,000 frames and after")
+    instead.add_argument("--e2e", action="store_true",
+                         help="instead: end to end: `situ run` on attentive-driver recordings (20 and 200 vehicles) "
+                              "and the bundled SUMO scenario; p50/p95/p99 per frame, frames/s, the clingo floor, "
+                              "and the issue-17 targets")
     p.set_defaults(func=run)
 
 
@@ -27,8 +35,12 @@ def run(args) -> int:
     from ..isolated import check_kb
 
     check_kb()    # a KB that does not load: clingo's messages (KBError, see cli.main), not a traceback
+    vehicles = args.vehicles or ([20, 200] if args.e2e else [20, 50, 100, 200, 400])
+    frames = args.frames if args.frames is not None else 300 if args.e2e else 200
+    if args.e2e:
+        return run_e2e(vehicles, frames, args.seed, args.json)
     if args.soak:
-        result = soak(args.soak, vehicles=args.vehicles[0] if len(args.vehicles) == 1 else 20, seed=args.seed,
+        result = soak(args.soak, vehicles=vehicles[0] if len(vehicles) == 1 else 20, seed=args.seed,
                       report=lambda line: print(line, file=sys.stderr, flush=True))
         base = 1000 if 1000 in result["rss_mb"] else min(result["rss_mb"])   # shorter soaks: the first checkpoint
         print(f"soak: {result['frames']} frames in {result['seconds']:.0f} s; peak RSS at the end "
@@ -40,14 +52,14 @@ def run(args) -> int:
         return 0
 
     print(f"situ bench: {platform.processor() or platform.machine()}, Python {platform.python_version()}, "
-          f"one core, each vehicle count in a fresh process, {args.frames} frames per size", file=sys.stderr)
-    results = bench(tuple(args.vehicles), frames=args.frames, seed=args.seed,
+          f"one core, each vehicle count in a fresh process, {frames} frames per size", file=sys.stderr)
+    results = bench(tuple(vehicles), frames=frames, seed=args.seed,
                     baseline=not args.no_baseline, cli=not args.no_cli, attentive=args.attentive)
     text = summary(results)
     try:          # the map projection (issue: real roads): its own figure, with its target
         from ..maps import bench_projection
 
-        proj = bench_projection(vehicles=200, frames=min(args.frames, 200), repeats=3)
+        proj = bench_projection(vehicles=200, frames=min(frames, 200), repeats=3)
         ms = proj["median_s"] * 1000
         text += (f"\nmap projection (fixtures/maps/highway_merge_split.xodr): {ms:.3f} ms per frame at 200 vehicles, "
                  f"median of {proj['repeats']} runs (target <= 1 ms: {'met' if ms <= 1.0 else 'not met'})")
@@ -56,5 +68,25 @@ def run(args) -> int:
     print(text)
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:
+            json.dump({"results": results, "summary": text}, f, indent=2)
+    return 0
+
+
+def run_e2e(vehicles: list[int], frames: int, seed: int, json_path: str | None) -> int:
+    from ..bench_e2e import E2EError, bench_e2e, summary
+
+    print(f"situ bench --e2e: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+          f"Python {platform.python_version()}, `situ run` on each recording as a subprocess, "
+          f"up to {frames} frames per scene", file=sys.stderr)
+    try:
+        results = bench_e2e(tuple(vehicles), frames=frames, seed=seed,
+                            report=lambda line: print(line, file=sys.stderr, flush=True))
+    except E2EError as err:
+        print(f"situ bench: {err}", file=sys.stderr)
+        return 1
+    text = summary(results)
+    print(text)
+    if json_path:
+        with open(json_path, "w", encoding="utf-8") as f:
             json.dump({"results": results, "summary": text}, f, indent=2)
     return 0

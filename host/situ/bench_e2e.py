@@ -1,0 +1,173 @@
+"""The end-to-end benchmark (`situ bench --e2e`): `situ run` on a recording, as a user runs it.
+
+`situ bench` times the pipeline inside one process; a user waits for `situ run`, which also starts
+Python, loads the KB, reads the recording, assesses in a child process (isolated.py) and writes
+JSON lines. So each scene is written to a recording and `situ run` runs on it as a subprocess;
+every output line is timestamped as it arrives (`situ run` flushes after each line). The scenes:
+the attentive driver (every vehicle fixated every 4 frames, so both views are full) for each
+vehicle count, and the bundled SUMO scenario. Per scene: frames/s end to end (process start
+counted once), the time per frame (the interval between consecutive output lines) at p50, p95 and
+p99, the steady frames/s, and beside them the floor: clingo's load, facts, ground and solve alone
+on the same frames' facts, which whatever the host does per frame adds to.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import multiprocessing
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+from .bench import WARM_UP, _percentile, met, scene_stream, shown, target_text
+
+SUMO_SCENARIO = Path(__file__).resolve().parents[2] / "fixtures" / "construction_site.jsonl"
+FLOOR_FRAMES = 60     # the floor's frames per scene: a fresh solve each, so it stays quick
+
+
+class E2EError(Exception):
+    """`situ run` failed on a bench recording (its stderr in the message)."""
+
+
+def sumo_records(frames: int) -> list[dict]:
+    """The bundled SUMO scenario: its road line and its first `frames` frames (all if it has fewer)."""
+    with SUMO_SCENARIO.open(encoding="utf-8") as f:
+        records = [json.loads(line) for line in f if line.strip()]
+    return records[:1 + frames]     # the road line comes first
+
+
+def most_vehicles(records: list[dict]) -> int:
+    """The most vehicles around the ego car in one frame (the road line first)."""
+    return max(len(r.get("vehicles", [])) for r in records[1:])
+
+
+def time_run(recording: Path) -> dict:
+    """`situ run RECORDING` as a subprocess, each output line timestamped as it arrives."""
+    with tempfile.TemporaryFile() as errors:   # a file, not a pipe: a full stderr pipe would stall the run
+        t0 = time.perf_counter()
+        # a buffered pipe's readline returns as soon as a whole line is there: no waiting for a full buffer
+        with subprocess.Popen([sys.executable, "-m", "situ.cli", "run", str(recording)],
+                              stdout=subprocess.PIPE, stderr=errors) as proc:
+            stamps = [time.perf_counter() for _ in proc.stdout]
+        wall = time.perf_counter() - t0       # the process has exited (Popen's exit waits for it)
+        errors.seek(0)
+        stderr = errors.read().decode("utf-8", "replace").strip()
+    if proc.returncode:
+        raise E2EError(f"situ run {recording} exited with {proc.returncode}:\n{stderr}")
+    intervals = [b - a for a, b in zip(stamps[WARM_UP:], stamps[WARM_UP + 1:])]
+    intervals = intervals or [b - a for a, b in zip(stamps, stamps[1:])]
+    if not intervals:
+        raise E2EError(f"situ run {recording} printed {len(stamps)} lines: a frame time needs at least 2 frames")
+    return {
+        "frames": len(stamps),
+        "wall_s": wall,
+        "first_line_s": stamps[0] - t0,     # process start, imports, the KB, the first frame
+        "fps_e2e": len(stamps) / wall,
+        "p50_ms": _percentile(intervals, 0.50) * 1000,
+        "p95_ms": _percentile(intervals, 0.95) * 1000,
+        "p99_ms": _percentile(intervals, 0.99) * 1000,
+        "fps_steady": len(intervals) / sum(intervals),
+    }
+
+
+def floor_ms(recording: str, frames: int = FLOOR_FRAMES) -> float:
+    """Median ms of clingo's load + facts + ground + solve alone on the recording's first `frames`
+    frames: the pipeline runs once to make each frame's facts, then each is solved afresh."""
+    from .pipeline import Assessor
+    from .reasoner import Reasoner
+    from .sources import read_records
+
+    assessor = Assessor(source=recording)
+    captured = []
+    for record in itertools.islice(read_records(recording), 1 + frames):   # the road line, then frames
+        if assessor.feed(record) is not None:
+            captured.append(list(assessor.facts))
+    reasoner = Reasoner()
+    times = []
+    for facts in captured:
+        t = reasoner.solve(facts).timings
+        times.append(t["load"] + t["facts"] + t["ground"] + t["solve"])
+    return statistics.median(times[WARM_UP:] or times) * 1000
+
+
+def fixed_ms(repeat: int = 9) -> float:
+    """Median ms of grounding and solving the KB with no facts at all: gringo's work per rule and
+    ground call, which any design that grounds the whole KB once per frame pays every frame."""
+    from .reasoner import Reasoner
+
+    reasoner = Reasoner()
+    times = []
+    for _ in range(repeat):
+        t = reasoner.solve([]).timings
+        times.append(t["ground"] + t["solve"])
+    return statistics.median(times) * 1000
+
+
+def bench_e2e(counts=(20, 200), frames: int = 300, seed: int = 1, report=None) -> list[dict]:
+    """The attentive scene for each vehicle count, then the SUMO scenario, one after the other, each
+    floor after its run: nothing competes with `situ run` (its parent and its assessor's child
+    process) for the 2 cores. Each floor runs in a fresh process: clingo keeps every symbol it
+    made (see bench.bench)."""
+    scenes = [(f"attentive driver, {n} vehicles", "attentive", list(scene_stream(n, frames, seed, attentive=True)))
+              for n in counts]
+    sumo = sumo_records(frames)
+    scenes.append((f"SUMO {SUMO_SCENARIO.name}, up to {most_vehicles(sumo)} vehicles", "sumo", sumo))
+    results = []
+    with tempfile.TemporaryDirectory() as tmp, \
+            ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn"),
+                                max_tasks_per_child=1) as pool:
+        for k, (name, kind, records) in enumerate(scenes):
+            path = Path(tmp) / f"scene{k}.jsonl"
+            path.write_text("".join(json.dumps(r) + "\n" for r in records), encoding="utf-8")
+            row = {"scene": name, "kind": kind, "vehicles": most_vehicles(records), **time_run(path)}
+            row["floor_ms"] = pool.submit(floor_ms, str(path)).result()
+            row["floor_fps"] = 1000 / row["floor_ms"]
+            results.append(row)
+            if report:
+                report(line(row))
+        fixed = pool.submit(fixed_ms).result()
+    for row in results:
+        row["fixed_ms"] = fixed
+    return results
+
+
+def line(r: dict) -> str:
+    """One scene's figures on one line."""
+    return (f"{r['scene']}: {r['frames']} frames in {r['wall_s']:.2f} s, {r['fps_e2e']:.1f} frames/s end to end "
+            f"(first line after {r['first_line_s']:.2f} s), steady {r['fps_steady']:.1f} frames/s | per frame "
+            f"p50 {r['p50_ms']:.1f} p95 {r['p95_ms']:.1f} p99 {r['p99_ms']:.1f} ms | floor (clingo's load, "
+            f"ground and solve alone) {r['floor_ms']:.1f} ms = {r['floor_fps']:.0f} frames/s")
+
+
+def summary(results: list[dict]) -> str:
+    """Each scene's frames/s and p99 beside its floor, each issue-17 target followed by "met" or
+    "not met", and a last line counting the targets met."""
+    lines, verdicts = [], []
+
+    def target(name: str, value: float, unit: str = "") -> str:
+        verdicts.append(met(name, value))
+        return target_text(name, value, unit)
+
+    for r in results:
+        n = r["vehicles"] if r["kind"] == "attentive" else None
+        fps = (f"{shown('fps_e2e_' + str(n), r['fps_e2e'], 1)} frames/s ({target('fps_e2e_' + str(n), r['fps_e2e'])})"
+               if n in (20, 200) else f"{r['fps_e2e']:.1f} frames/s")
+        p99 = (f"p99 {shown('p99_e2e_20', r['p99_ms'], 1)} ms ({target('p99_e2e_20', r['p99_ms'], ' ms')})"
+               if n == 20 else f"p99 {r['p99_ms']:.1f} ms")
+        lines.append(f"{r['scene']}, end to end: {fps}, steady {r['fps_steady']:.1f}; per frame {p99}; "
+                     f"floor {r['floor_ms']:.1f} ms = {r['floor_fps']:.0f} frames/s")
+    if results and "fixed_ms" in results[0]:
+        fixed = results[0]["fixed_ms"]
+        lines.append(f"grounding and solving the KB with no facts at all: {fixed:.1f} ms, so at most "
+                     f"{1000 / fixed:.0f} frames/s for any design that grounds the whole KB once per frame")
+    if verdicts:
+        lines.append(f"targets: {sum(verdicts)} of {len(verdicts)} met")
+    else:
+        lines.append("no targets for these vehicle counts: the targets are for the attentive driver at 20 and "
+                     "200 vehicles (situ bench --e2e --vehicles 20 200)")
+    return "\n".join(lines)

@@ -1,0 +1,103 @@
+"""`situ bench --e2e` times `situ run` as a user runs it and judges every issue-17 target (a short run:
+the figures themselves are noisy, so only their relations are checked)."""
+
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+
+import pytest
+
+from situ.bench import WARM_UP
+from situ.bench_e2e import E2EError, bench_e2e, most_vehicles, sumo_records, summary, time_run
+
+
+@pytest.fixture(scope="module")
+def results():
+    return bench_e2e((20,), frames=30)
+
+
+def verdicts(text: str, count: int) -> list[str]:
+    """Beside each target of the summary: "met" or "not met"; the verdicts in order."""
+    found = re.findall(r"target [<>]=[^:;)]*: (met|not met)\)", text)
+    assert len(found) == text.count("target ") == count, text
+    assert re.search(rf"^targets: {found.count('met')} of {count} met$", text, flags=re.M), text
+    return found
+
+
+def test_every_scene_is_timed_end_to_end(results):
+    assert [(r["kind"], r["vehicles"]) for r in results] == [("attentive", 20), ("sumo", most_vehicles(sumo_records(30)))]
+    for r in results:
+        assert r["frames"] == 30 == len(sumo_records(30)) - 1
+        assert 0 < r["p50_ms"] <= r["p95_ms"] <= r["p99_ms"]
+        assert r["fps_e2e"] == pytest.approx(r["frames"] / r["wall_s"])
+        assert 0 < r["first_line_s"] < r["wall_s"]
+        # the steady frames come between the first line and the exit; the process start only end to end
+        assert (r["frames"] - WARM_UP - 1) / r["fps_steady"] <= r["wall_s"] - r["first_line_s"]
+        assert r["fps_e2e"] < r["fps_steady"]
+        assert r["floor_ms"] > 0 and r["floor_fps"] == pytest.approx(1000 / r["floor_ms"])
+        # grounding the KB with no facts is part of grounding it with a frame's facts
+        assert 0 < r["fixed_ms"] < r["floor_ms"]
+
+
+def test_the_summary_judges_the_targets_of_the_scenes_run(results):
+    text = summary(results)
+    assert len(verdicts(text, 2)) == 2              # 20 vehicles: frames/s and p99; no 200-vehicle scene
+    assert text.splitlines()[0].startswith("attentive driver, 20 vehicles, end to end: ")
+    assert text.splitlines()[1].startswith("SUMO construction_site.jsonl, up to ")
+    fixed = results[0]["fixed_ms"]
+    assert (f"with no facts at all: {fixed:.1f} ms, so at most {1000 / fixed:.0f} frames/s for any design that "
+            "grounds the whole KB once per frame") in text
+
+
+def row(kind, vehicles, fps_e2e, p99_ms):
+    return {"scene": f"{kind} {vehicles}", "kind": kind, "vehicles": vehicles, "fps_e2e": fps_e2e,
+            "fps_steady": fps_e2e * 1.2, "p99_ms": p99_ms, "floor_ms": 5.0, "floor_fps": 200.0}
+
+
+def test_summary_says_met_beside_each_met_target():
+    text = summary([row("attentive", 20, 120.0, 20.0), row("attentive", 200, 31.0, 40.0), row("sumo", 13, 9.0, 90.0)])
+    assert verdicts(text, 3) == ["met"] * 3
+    assert "120.0 frames/s (target >= 100: met)" in text
+    assert "p99 20.0 ms (target <= 33 ms: met)" in text
+    assert "31.0 frames/s (target >= 30: met)" in text
+    assert "sumo 13, end to end: 9.0 frames/s, steady 10.8; per frame p99 90.0 ms; floor 5.0 ms" in text
+
+
+def test_summary_says_not_met_beside_each_missed_target():
+    text = summary([row("attentive", 20, 7.0, 119.0), row("attentive", 200, 1.5, 900.0)])
+    assert verdicts(text, 3) == ["not met"] * 3
+    assert "targets: 0 of 3 met" in text
+    assert "p99 33.04 ms (target <= 33 ms: not met)" in summary([row("attentive", 20, 7.0, 33.04)])
+
+
+def test_without_the_target_sizes_the_summary_says_so():
+    assert "the targets are for the attentive driver at 20 and 200 vehicles" in summary([row("attentive", 50, 9.0, 99.0)])
+
+
+def test_the_sumo_scenario_is_used_whole_unless_cut():
+    whole = sumo_records(10**6)
+    assert "road" in whole[0] and len(whole) == 301
+    assert sumo_records(30) == whole[:31]
+
+
+def test_a_failing_run_is_an_error_with_its_stderr(tmp_path):
+    bad = tmp_path / "bad.jsonl"
+    records = sumo_records(3)
+    del records[2]["ego"]
+    bad.write_text("".join(json.dumps(r) + "\n" for r in records), encoding="utf-8")
+    with pytest.raises(E2EError, match=r"exited with 1:\n(.|\n)*bad input"):
+        time_run(bad)
+
+
+def test_bench_e2e_command(tmp_path):
+    out = tmp_path / "e2e.json"
+    run = subprocess.run([sys.executable, "-m", "situ.cli", "bench", "--e2e", "--vehicles", "20", "--frames", "30",
+                          "--json", str(out)], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    assert re.search(r"^targets: [0-2] of 2 met$", run.stdout, flags=re.M), run.stdout
+    assert "attentive driver, 20 vehicles: 30 frames in " in run.stderr
+    data = json.loads(out.read_text())
+    assert [r["frames"] for r in data["results"]] == [30, 30] and data["summary"] == run.stdout.strip()
