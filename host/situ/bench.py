@@ -320,6 +320,23 @@ def target_text(name: str, value: float, unit: str = "") -> str:
     return f"target {op} {bound:g}{unit}: {'met' if met(name, value) else 'not met'}"
 
 
+class Verdicts:
+    """The targets a summary judges: calling it gives target_text and counts the verdict;
+    last_line() counts the targets met (or says which runs have targets)."""
+
+    def __init__(self) -> None:
+        self.met: list[bool] = []
+
+    def __call__(self, name: str, value: float, unit: str = "") -> str:
+        self.met.append(met(name, value))
+        return target_text(name, value, unit)
+
+    def last_line(self, no_targets: str) -> str:
+        if self.met:
+            return f"targets: {sum(self.met)} of {len(self.met)} met"
+        return f"no targets for these vehicle counts: {no_targets}"
+
+
 def shown(name: str, value: float, decimals: int = 0) -> str:
     """`value` with `decimals` decimals, or more when rounding would put it on the other side of its
     target (299.6 frames/s is not "300 frames/s ... not met" but "299.6")."""
@@ -332,11 +349,7 @@ def summary(results: list[dict]) -> str:
     """The figures against their targets, each target followed by "met" or "not met", and a last
     line counting the targets met."""
     by = {r["vehicles"]: r for r in results}
-    lines, verdicts = [], []
-
-    def target(name: str, value: float, unit: str = "") -> str:
-        verdicts.append(met(name, value))
-        return target_text(name, value, unit)
+    lines, target = [], Verdicts()
 
     if 20 in by and 200 in by:
         ratio = by[200]["median_ms"] / by[20]["median_ms"]
@@ -359,9 +372,5 @@ def summary(results: list[dict]) -> str:
             lines.append(f"{n} vehicles: grounding and solving alone take {by[n]['reasoner_ms']:.1f} ms: at most "
                          f"{1000 / by[n]['reasoner_ms']:.0f} frames/s with no host work at all "
                          f"(see benchmarks/grounding_floor.py)")
-    if verdicts:
-        lines.append(f"targets: {sum(verdicts)} of {len(verdicts)} met")
-    else:
-        lines.append("no targets for these vehicle counts: the targets are for 20 and 200 vehicles "
-                     "(situ bench --vehicles 20 200)")
+    lines.append(target.last_line("the targets are for 20 and 200 vehicles (situ bench --vehicles 20 200)"))
     return "\n".join(lines)

@@ -24,7 +24,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-from .bench import WARM_UP, _percentile, met, scene_stream, shown, target_text
+from .bench import WARM_UP, Verdicts, _percentile, scene_stream, shown
 
 SUMO_SCENARIO = Path(__file__).resolve().parents[2] / "fixtures" / "construction_site.jsonl"
 FLOOR_FRAMES = 60     # the floor's frames per scene: a fresh solve each, so it stays quick
@@ -147,11 +147,7 @@ def line(r: dict) -> str:
 def summary(results: list[dict]) -> str:
     """Each scene's frames/s and p99 beside its floor, each issue-17 target followed by "met" or
     "not met", and a last line counting the targets met."""
-    lines, verdicts = [], []
-
-    def target(name: str, value: float, unit: str = "") -> str:
-        verdicts.append(met(name, value))
-        return target_text(name, value, unit)
+    lines, target = [], Verdicts()
 
     for r in results:
         n = r["vehicles"] if r["kind"] == "attentive" else None
@@ -165,9 +161,6 @@ def summary(results: list[dict]) -> str:
         fixed = results[0]["fixed_ms"]
         lines.append(f"grounding and solving the KB with no facts at all: {fixed:.1f} ms, so at most "
                      f"{1000 / fixed:.0f} frames/s for any design that grounds the whole KB once per frame")
-    if verdicts:
-        lines.append(f"targets: {sum(verdicts)} of {len(verdicts)} met")
-    else:
-        lines.append("no targets for these vehicle counts: the targets are for the attentive driver at 20 and "
-                     "200 vehicles (situ bench --e2e --vehicles 20 200)")
+    lines.append(target.last_line("the targets are for the attentive driver at 20 and 200 vehicles "
+                                  "(situ bench --e2e --vehicles 20 200)"))
     return "\n".join(lines)
