@@ -92,6 +92,19 @@ def test_a_failing_run_is_an_error_with_its_stderr(tmp_path):
         time_run(bad)
 
 
+def test_a_run_that_hangs_is_stopped_and_named(tmp_path, monkeypatch):
+    """`situ run` on a FIFO nobody writes to blocks before its first line: killed, an error."""
+    import os
+
+    import situ.bench_e2e as bench_e2e
+
+    fifo = tmp_path / "never.jsonl"
+    os.mkfifo(fifo)
+    monkeypatch.setattr(bench_e2e, "STALL_S", 3.0)
+    with pytest.raises(E2EError, match="printed no line for 3 s after 0 lines and was stopped"):
+        time_run(fifo)
+
+
 def test_bench_e2e_command(tmp_path):
     out = tmp_path / "e2e.json"
     run = subprocess.run([sys.executable, "-m", "situ.cli", "bench", "--e2e", "--vehicles", "20", "--frames", "30",

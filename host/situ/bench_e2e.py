@@ -20,6 +20,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -28,6 +29,7 @@ from .bench import WARM_UP, Verdicts, _percentile, scene_stream, shown
 
 SUMO_SCENARIO = Path(__file__).resolve().parents[2] / "fixtures" / "construction_site.jsonl"
 FLOOR_FRAMES = 60     # the floor's frames per scene: a fresh solve each, so it stays quick
+STALL_S = 120.0       # `situ run` printing no line for this long is killed: a hang is an error, not a wait
 
 
 class E2EError(Exception):
@@ -53,10 +55,19 @@ def time_run(recording: Path) -> dict:
         # a buffered pipe's readline returns as soon as a whole line is there: no waiting for a full buffer
         with subprocess.Popen([sys.executable, "-m", "situ.cli", "run", str(recording)],
                               stdout=subprocess.PIPE, stderr=errors) as proc:
-            stamps = [time.perf_counter() for _ in proc.stdout]
+            stamps: list[float] = []
+            stalled = threading.Event()
+            watchdog = threading.Thread(target=_watch, args=(proc, stamps, t0, stalled), daemon=True)
+            watchdog.start()
+            for _ in proc.stdout:
+                stamps.append(time.perf_counter())
         wall = time.perf_counter() - t0       # the process has exited (Popen's exit waits for it)
+        watchdog.join()
         errors.seek(0)
         stderr = errors.read().decode("utf-8", "replace").strip()
+    if stalled.is_set():
+        raise E2EError(f"situ run {recording} printed no line for {STALL_S:g} s after {len(stamps)} lines "
+                       f"and was stopped:\n{stderr}")
     if proc.returncode:
         raise E2EError(f"situ run {recording} exited with {proc.returncode}:\n{stderr}")
     intervals = [b - a for a, b in zip(stamps[WARM_UP:], stamps[WARM_UP + 1:])]
@@ -73,6 +84,16 @@ def time_run(recording: Path) -> dict:
         "p99_ms": _percentile(intervals, 0.99) * 1000,
         "fps_steady": len(intervals) / sum(intervals),
     }
+
+
+def _watch(proc: subprocess.Popen, stamps: list[float], t0: float, stalled: threading.Event) -> None:
+    """Kill `proc` once it has printed no line for STALL_S seconds."""
+    while proc.poll() is None:
+        if time.perf_counter() - (stamps[-1] if stamps else t0) > STALL_S:
+            stalled.set()
+            proc.kill()
+            return
+        time.sleep(0.2)
 
 
 def floor_ms(recording: str, frames: int = FLOOR_FRAMES) -> float:
