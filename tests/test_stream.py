@@ -88,7 +88,7 @@ def test_a_bad_frame_comes_after_every_frame_before_it(handmade_records, plain, 
 def test_skipping_bad_frames_goes_on_as_feed_does(handmade_records, isolated):
     records = copy.deepcopy(handmade_records[:14])
     records[3]["ego"]["current_lane"] = 0            # frame 2
-    records[4]["t"] = records[3]["t"]                 # frame 3: not after frame 1 (frame 2 was skipped)?
+    records[4]["t"] = records[3]["t"]                 # frame 3 at frame 2's time: valid, frame 2 was skipped
     records[9]["vehicles"][0]["dimension"] = [0.0, 1.8, 1.5]   # frame 8
     skipped = []
     out = [text for _, _, text in assessed_records(records, source="x.jsonl", skip_bad=True, on_skip=skipped.append,
