@@ -226,8 +226,7 @@ class IsolatedAssessor:
         return value
 
     def feed(self, record: dict):
-        over_memory = self.max_rss_mb is not None and self.child_rss_mb > self.max_rss_mb
-        if self._since >= self.recycle_every or (over_memory and self._since):
+        if self._due():
             self.recycle()
         result, self.child_rss_mb = self._call("feed", record)
         if result is not None:

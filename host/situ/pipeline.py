@@ -102,7 +102,7 @@ class Assessor:
         t3 = time.perf_counter()
         return Pending(frame, model, remembered, host_before=t1 - t0, carry=t3 - t2)
 
-    def _finish(self, pending: "Pending") -> Assessment:
+    def _finish(self, pending: Pending) -> Assessment:
         """The assessment of a reasoned frame, drained from its model."""
         t0 = time.perf_counter()
         frame, model = pending.frame, pending.model
