@@ -1,0 +1,71 @@
+"""benchmarks/split_floor.py and idle_rules.py measure designs 3 and 4 of issue 17 (the KB split along
+the carried state; only the rules that can fire grounded); their figures hold only if what they
+ground shows what the whole KB shows, which each checks on every frame. These tests check that those
+checks hold and can fail."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+
+import idle_rules  # noqa: E402
+import split_floor  # noqa: E402
+
+
+def test_the_stages_show_what_the_whole_kb_shows():
+    (whole, carry, output), per_frame = split_floor.jobs(20, 3)     # SystemExit if they differ
+    assert len(per_frame) == 3
+    assert carry + output == whole and 0 < carry < output
+
+
+def test_the_carry_stage_reads_nothing_the_output_stage_derives():
+    statements, carry, output, derived = split_floor.stages()
+    read = set().union(*(split_floor.head_and_body(s)[1] for s in carry))
+    made_later = set().union(*(split_floor.head_and_body(s)[0] for s in output))
+    assert split_floor.CARRIED <= derived
+    assert not read & made_later
+    assert not derived & made_later
+
+
+def test_a_rule_moved_out_of_the_carry_stage_is_caught(monkeypatch):
+    """The check in jobs() can fail: the carry stage without the rule deriving sense/2 shows less."""
+    real = split_floor.split
+
+    def broken(statements):
+        carry, output, derived = real(statements)
+        moved = [s for s in carry if ("sense", 2) in split_floor.head_and_body(s)[0]]
+        assert moved
+        return [s for s in carry if s not in moved], output, derived
+
+    monkeypatch.setattr(split_floor, "split", broken)
+    with pytest.raises(SystemExit, match="do not show what the whole KB shows"):
+        split_floor.jobs(20, 2)
+
+
+def test_leave_out_drops_exactly_those_files():
+    def where(statements):
+        return {(s.location.begin.filename.rsplit("/kb/", 1)[-1], s.location.begin.line, str(s)) for s in statements}
+
+    whole = where(split_floor.stages()[0])
+    smaller = where(split_floor.stages(("tasks/explain.lp", "tasks/sagat.lp"))[0])
+    assert smaller < whole
+    dropped = {file for file, _, _ in whole - smaller}
+    assert dropped == {"tasks/explain.lp", "tasks/sagat.lp"}
+
+
+def test_the_rules_that_cannot_fire_derive_nothing_shown():
+    total, left_out, whole, less = idle_rules.measure(20, 3)     # SystemExit if the shown atoms differ
+    assert len(left_out) == len(whole) == len(less) == 3
+    assert all(0 < n < total for n in left_out)
+
+
+def test_leaving_out_rules_after_a_choice_is_caught(monkeypatch):
+    """Whether a rule below a choice fires is known only after the solve: left out on the oracle's
+    word, it lets the solver choose lane changes the whole KB rules out (frame 10 of the scene)."""
+    monkeypatch.setattr(idle_rules, "choice_dependent", lambda statements, parts: set())
+    with pytest.raises(SystemExit, match="the shown atoms differ"):
+        idle_rules.measure(20, 12)
