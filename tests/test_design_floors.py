@@ -1,17 +1,19 @@
 """benchmarks/split_floor.py and idle_rules.py measure designs 3 and 4 of issue 17 (the KB split along
 the carried state; only the rules that can fire grounded); their figures hold only if what they
 ground shows what the whole KB shows, which each checks on every frame. These tests check that those
-checks hold and can fail."""
+checks hold and can fail. frame_churn.py counts what changes between frames."""
 
 from __future__ import annotations
 
 import sys
 from pathlib import Path
 
+import clingo
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
+import frame_churn  # noqa: E402
 import idle_rules  # noqa: E402
 import split_floor  # noqa: E402
 
@@ -69,3 +71,19 @@ def test_leaving_out_rules_after_a_choice_is_caught(monkeypatch):
     monkeypatch.setattr(idle_rules, "choice_dependent", lambda statements, parts: set())
     with pytest.raises(SystemExit, match="the shown atoms differ"):
         idle_rules.measure(20, 12)
+
+
+def test_churn_sets_aside_only_the_frame_argument():
+    frame = clingo.Number(7)
+    assert frame_churn.without_frame(clingo.parse_term('holds_at(driver,known("v1"),true,7)'), frame) \
+        == clingo.parse_term('holds_at(driver,known("v1"),true)')
+    assert frame_churn.without_frame(clingo.parse_term("clock(7,350)"), frame) == clingo.parse_term("clock(7,350)")
+    assert frame_churn.without_frame(clingo.parse_term("lane(-1)"), frame) == clingo.parse_term("lane(-1)")
+
+
+def test_churn_counts_new_atoms_only():
+    rows = frame_churn.churn(20, 4)
+    assert len(rows) == 3
+    for atoms, new, new_by_name, by_name in rows:
+        assert 0 < new < atoms == sum(by_name.values()) and new == sum(new_by_name.values())
+        assert new_by_name["lane"] == 0 and new_by_name["rear"] == by_name["rear"] > 0   # the road stays, vehicles move
