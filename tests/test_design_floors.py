@@ -86,4 +86,5 @@ def test_churn_counts_new_atoms_only():
     assert len(rows) == 3
     for atoms, new, new_by_name, by_name in rows:
         assert 0 < new < atoms == sum(by_name.values()) and new == sum(new_by_name.values())
-        assert new_by_name["lane"] == 0 and new_by_name["rear"] == by_name["rear"] > 0   # the road stays, vehicles move
+        assert by_name["lane"] > new_by_name["lane"] == 0          # the road stays
+        assert new_by_name["rear"] == by_name["rear"] > 0          # the vehicles move
