@@ -101,9 +101,9 @@ def ground_solve(statements, facts=(), extra: str = "", repeat: int = 15) -> tup
     return median_ms(made), median_ms(grounded), median_ms(solved)
 
 
-def recorded_facts(vehicles: int, frames: int) -> list[list[clingo.Symbol]]:
+def recorded_facts(vehicles: int, frames: int, attentive: bool = False) -> list[list[clingo.Symbol]]:
     """The facts of every frame, as the pipeline hands them to the reasoner."""
-    road, fs = _frames(scene_records(vehicles, frames))
+    road, fs = _frames(scene_records(vehicles, frames, attentive=attentive))
     log: list[list[clingo.Symbol]] = []
     assessor = Assessor(config=Config(), road=road)
     for frame in fs:

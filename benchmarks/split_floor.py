@@ -25,7 +25,6 @@ explanations and SAGAT only on request, would give on top of the split).
 from __future__ import annotations
 
 import argparse
-import itertools
 import multiprocessing
 import statistics
 import sys
@@ -37,10 +36,8 @@ from clingo import ast
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "host"))
 
-from grounding_floor import control  # noqa: E402  (benchmarks/, next to this script)
-from situ.bench import scene_stream  # noqa: E402
+from grounding_floor import control, recorded_facts  # noqa: E402  (benchmarks/, next to this script)
 from situ.kb import rewritten_statements  # noqa: E402
-from situ.pipeline import Assessor  # noqa: E402
 
 CARRIED = {("holds_at", 4), ("sense", 2), ("memory", 3)}   # what Assessor._carry reads from a model
 
@@ -141,12 +138,8 @@ def solve(statements, facts) -> tuple[float, tuple]:
 
 
 def attentive_facts(vehicles: int, frames: int) -> list[list[clingo.Symbol]]:
-    assessor = Assessor()
-    out = []
-    for record in itertools.islice(scene_stream(vehicles, frames, 1, attentive=True), 1 + frames):
-        if assessor.feed(record) is not None:
-            out.append(list(assessor.facts))
-    return out
+    """Each frame's facts on the attentive scene (every vehicle fixated every 4 frames)."""
+    return recorded_facts(vehicles, frames, attentive=True)
 
 
 def jobs(vehicles: int, frames: int, leave_out=()):
