@@ -61,7 +61,10 @@ def test_ros_live(tmp_path):
     frames, topics = [], set()
     try:
         start("roscore", ["roscore", "-p", str(ros_port)])
-        node = start("node", [str(SITU), "ros", "--live", "--port", str(ws_port)])
+        # --wait-for-road: the road and the scenes come over separate connections, so without it the
+        # first scene can be assessed before the road arrives, and the road then starts a new drive
+        # whose frames count from 0 again
+        node = start("node", [str(SITU), "ros", "--wait-for-road", "--live", "--port", str(ws_port)])
         deadline = time.monotonic() + 60
         while True:
             try:

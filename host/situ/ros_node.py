@@ -415,6 +415,9 @@ def play(
         now_ns = rospy.Time.now().to_nsec()
         if "road" in record:
             pub_road.publish(rosmsg.record_to_road(record, flavour, now_ns))
+            # the road and the scenes go over separate connections: give the road a head start, or a
+            # node that does not wait for the road assesses the first scene without it
+            time.sleep(min(wait, 0.5))
             continue
         t = float(record["t"])
         if t0 is None:
