@@ -32,8 +32,6 @@ def test_missing_field(frame):
 
 
 @pytest.mark.parametrize("mutate, field", [
-    (lambda f: f.update(extra=1), "extra"),
-    (lambda f: f["vehicles"][0].update(speed=3), "vehicles[0].speed"),
     (lambda f: f["vehicles"][2]["position"].__setitem__(0, "12"), "vehicles[2].position[0]"),
     (lambda f: f["vehicles"][0]["position"].__setitem__(1, math.nan), "vehicles[0].position[1]"),
     (lambda f: f["ego"]["velocities"].__setitem__(0, math.inf), "ego.velocities[0]"),
@@ -50,6 +48,50 @@ def test_missing_field(frame):
 def test_bad_fields(frame, mutate, field):
     mutate(frame)
     assert error(frame).field == field
+
+
+def test_keys_the_format_does_not_name_are_ignored_and_reported(frame, handmade_records):
+    """CONTRACT: more keys may be added. An unknown key changes nothing and is reported, with the
+    field it may be a misspelling of; an Assessor reports each field once, not every frame."""
+    plain = parse_frame(copy.deepcopy(frame), source="test.jsonl", index=7, on_unknown=None)
+    frame["extra"] = 1
+    frame["vehicles"][0]["speed"] = 3
+    frame["vehicles"][1]["fixation_probabilty"] = 0.9     # misspelt
+    frame["ego"]["dimensions"] = [4.8, 1.9, 1.5]
+    seen = []
+    assert parse_frame(frame, source="test.jsonl", index=7, on_unknown=seen.append) == plain
+    assert sorted((u.frame, u.field, u.close) for u in seen) == [
+        (7, "ego.dimensions", "dimension"), (7, "extra", None), (7, "vehicles[0].speed", None),
+        (7, "vehicles[1].fixation_probabilty", "fixation_probability")]
+    assert str(next(u for u in seen if u.field == "vehicles[1].fixation_probabilty")) == (
+        "test.jsonl: frame 7: field 'vehicles[1].fixation_probabilty' is not part of the input format: "
+        "ignored (did you mean 'fixation_probability'?)")
+
+    records = copy.deepcopy(handmade_records)
+    records[0]["road"]["surface"] = "wet"
+    for r in records[1:4]:
+        r["vehicles"][0]["colour"] = "red"
+        r["vehicles"][1]["colour"] = "blue"
+    reported = []
+    extended = Assessor(source="test.jsonl", on_unknown=reported.append)
+    got = [a for a in map(extended.feed, records) if a is not None]
+    want = [a for a in map(Assessor(source="test.jsonl").feed, handmade_records) if a is not None]
+    assert [a.to_json() for a in got] == [a.to_json() for a in want]
+    assert [(u.frame, u.field) for u in reported] == [(None, "road.surface"), (0, "vehicles[0].colour")]
+
+
+def test_run_reports_an_unknown_key_once_and_assesses_every_frame(tmp_path, handmade_records):
+    records = copy.deepcopy(handmade_records[:6])
+    for r in records[1:]:
+        r["vehicles"][0]["colour"] = "red"
+    path = tmp_path / "extended.jsonl"
+    path.write_text("".join(json.dumps(r) + "\n" for r in records))
+    run = subprocess.run([sys.executable, "-m", "situ.cli", "run", str(path), "--recycle-every", "2"],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert len(run.stdout.splitlines()) == 5
+    assert run.stderr.count("is not part of the input format") == 1   # across the recycled children too
+    assert "frame 0: field 'vehicles[0].colour'" in run.stderr
 
 
 def test_unknown_lane_and_time_order(frame, handmade_records):

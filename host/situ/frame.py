@@ -4,6 +4,10 @@ A source yields records (dicts shaped like the JSON lines of docs/FORMATS.md);
 `parse_road` and `parse_frame` turn them into typed, checked objects. Every
 problem raises FrameError naming the source, the frame and the field.
 
+A key the format does not name is not an error (CONTRACT: more keys may be added): it is ignored,
+and `on_unknown` receives an UnknownField for it (by default a line on standard error, so that a
+misspelt optional field does not go unnoticed; an Assessor says so once per field).
+
 Every number must also lie in the range of LIMITS: the knowledge base computes
 in 32-bit integers of cm, cm/s, cm/s² and ms (DESIGN.md §3.7), and a value
 outside these ranges would overflow there (or in the host's conversion to clingo
@@ -12,7 +16,10 @@ symbols) instead of being reported as bad input.
 
 from __future__ import annotations
 
+import difflib
 import math
+import re
+import sys
 from dataclasses import dataclass
 from typing import Any
 
@@ -84,15 +91,48 @@ class FrameError(ValueError):
 
 
 @dataclass(frozen=True, slots=True)
+class UnknownField:
+    """A key of a record that the format does not name: ignored, and reported (not an error)."""
+    source: str
+    frame: int | None          # None: the road line
+    field: str                 # its dotted path, e.g. "vehicles[2].speed"
+    close: str | None = None   # the format's field it may be a misspelling of
+
+    @property
+    def pattern(self) -> str:
+        """The field without list positions ("vehicles[].speed"): one report per pattern is enough."""
+        return re.sub(r"\[\d+\]", "[]", self.field)
+
+    def __str__(self) -> str:
+        where = f"frame {self.frame}" if self.frame is not None else "road"
+        hint = f" (did you mean '{self.close}'?)" if self.close else ""
+        return f"{self.source}: {where}: field '{self.field}' is not part of the input format: ignored{hint}"
+
+
+def unknown_on_stderr(unknown: UnknownField) -> None:
+    print(f"situ: {unknown}", file=sys.stderr)
+
+
+@dataclass(frozen=True, slots=True)
 class LaneEnd:
     lane: int
     x: float
+
+
+#: The values of the road line's `driving` key: how the ego car drives relative to the OpenDRIVE
+#: reference line of its road (docs/FORMATS.md). Along it (the default) lane -1 is next to the
+#: reference line on the driver's left; against it (its lanes have positive ids) left and right
+#: are mirrored: lane 1 is next to the reference line on the driver's left, lane 2 right of it.
+DRIVING_ALONG = "along_reference_line"
+DRIVING_AGAINST = "against_reference_line"
+DRIVING = (DRIVING_ALONG, DRIVING_AGAINST)
 
 
 @dataclass(frozen=True, slots=True)
 class Road:
     lanes: tuple[int, ...] | None  # None: the lanes the vehicles use
     lane_ends: tuple[LaneEnd, ...] = ()
+    against_reference_line: bool = False  # `driving`: the ego car drives against the reference line
 
 
 @dataclass(frozen=True, slots=True)
@@ -155,9 +195,10 @@ class Frame:
 # context that raises FrameError.
 
 class _Checker:
-    def __init__(self, source: str, frame: int | None):
+    def __init__(self, source: str, frame: int | None, on_unknown=None):
         self.source = source
         self.frame = frame
+        self.on_unknown = on_unknown
 
     def fail(self, field: str, problem: str):
         raise FrameError(self.source, self.frame, field, problem)
@@ -168,9 +209,12 @@ class _Checker:
         missing = sorted(required - value.keys())
         if missing:
             self.fail(_join(field, missing[0]), "missing")
-        extra = sorted(value.keys() - required - optional)
-        if extra:
-            self.fail(_join(field, extra[0]), "unknown field")
+        if self.on_unknown is not None:
+            known = sorted(required | optional)
+            for key in sorted(value.keys() - required - optional, key=str):
+                close = difflib.get_close_matches(str(key), known, n=1, cutoff=0.75)
+                self.on_unknown(UnknownField(self.source, self.frame, _join(field, str(key)),
+                                             close[0] if close else None))
         return value
 
     def number(self, value: Any, field: str, *, limit: str | None = None) -> float:
@@ -272,8 +316,10 @@ class UnreadableRecord(dict):
         return (UnreadableRecord, (self.error,))
 
 
-def parse_road(record: dict, *, source: str = "<input>") -> Road:
-    check = _Checker(source, None)
+def parse_road(record: dict, *, source: str = "<input>", on_unknown=unknown_on_stderr) -> Road:
+    """Validate the road line and return it typed. Raises FrameError; keys the format does not
+    name go to on_unknown (None: ignored silently)."""
+    check = _Checker(source, None, on_unknown)
     check.obj(record, "", {"road"})
     if isinstance(record["road"], dict) and "map" in record["road"]:
         # Frames in map coordinates are projected at the source (situ.sources.maps), which replaces
@@ -282,7 +328,11 @@ def parse_road(record: dict, *, source: str = "<input>") -> Road:
                                "coordinates is not supported yet here; read the recording with "
                                "situ.sources.read_records (as `situ run` does), which projects it onto the "
                                "map's lanes (docs/FORMATS.md)")
-    road = check.obj(record["road"], "road", set(), {"lanes", "lane_ends"})
+    road = check.obj(record["road"], "road", set(), {"lanes", "lane_ends", "driving"})
+    driving = road.get("driving", DRIVING_ALONG)
+    if not isinstance(driving, str) or driving not in DRIVING:
+        got = repr(driving) if isinstance(driving, str) else _kind(driving)
+        check.fail("road.driving", f"expected \"{DRIVING_ALONG}\" or \"{DRIVING_AGAINST}\", got {got}")
     lanes = None
     if "lanes" in road:
         raw = road["lanes"]
@@ -301,7 +351,7 @@ def parse_road(record: dict, *, source: str = "<input>") -> Road:
         check.obj(end, field, {"lane", "x"})
         ends.append(LaneEnd(check.lane(end["lane"], f"{field}.lane", known),
                             check.number(end["x"], f"{field}.x", limit="position")))
-    return Road(lanes=lanes, lane_ends=tuple(ends))
+    return Road(lanes=lanes, lane_ends=tuple(ends), against_reference_line=driving == DRIVING_AGAINST)
 
 
 EGO_FIELDS = {"ID", "type", "position", "orientation", "velocities", "indicator_left",
@@ -316,12 +366,14 @@ FRAME_OPTIONAL = {"audio_signal", "gaze"}
 
 
 def parse_frame(record: dict, *, source: str = "<input>", index: int = 0,
-                road: Road | None = None, previous_t: float | None = None) -> Frame:
-    """Validate one frame record and return it typed. Raises FrameError."""
+                road: Road | None = None, previous_t: float | None = None,
+                on_unknown=unknown_on_stderr) -> Frame:
+    """Validate one frame record and return it typed. Raises FrameError; keys the format does not
+    name go to on_unknown (None: ignored silently)."""
     if isinstance(record, UnreadableRecord):
         err = record.error
         raise FrameError(err.source, index, err.field, err.problem)
-    check = _Checker(source, index)
+    check = _Checker(source, index, on_unknown)
     if is_assessment_record(record) and not is_frame_record(record):
         check.fail("", "this line is an assessment (the output of `situ run` or `situ simulate`), "
                        "not an input frame")

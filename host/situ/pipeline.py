@@ -18,7 +18,8 @@ import clingo
 from .assessment import Assessment, drain
 from .config import Config
 from .facts import Symbols, frame_symbols
-from .frame import Frame, FrameError, Road, is_road_record, parse_frame, parse_road
+from .frame import (Frame, FrameError, Road, UnknownField, is_road_record, parse_frame, parse_road,
+                    unknown_on_stderr)
 from .kb import check_consts
 from .memory import Memory
 from .messages import Messages
@@ -40,10 +41,12 @@ class Assessor:
     """Assess frames one at a time; see README.md (host API)."""
 
     def __init__(self, config: Config | None = None, source: str = "<input>", road: Road | None = None,
-                 statistics: bool = False):
+                 statistics: bool = False, on_unknown=unknown_on_stderr):
         self.config = config or Config()
         self.source = source
         self.road = road
+        self.on_unknown = on_unknown      # keys the format does not name, once per field (situ.frame)
+        self.unknown_fields: set[str] = set()
         check_consts(self.config.consts)
         self.reasoner = Reasoner(self.config.clingo_args(), statistics=statistics)
         self.perception = Perception(self.config.gaze_accuracy_deg)
@@ -191,11 +194,18 @@ class Assessor:
         if is_road_record(record):
             if self.frames_seen:
                 raise FrameError(self.source, self.frames_seen, "road", "the road line must come before the frames")
-            self.road = parse_road(record, source=self.source)
+            self.road = parse_road(record, source=self.source, on_unknown=self._unknown)
             return None
         index = self.frames_seen
         self.frames_seen += 1
-        return parse_frame(record, source=self.source, index=index, road=self.road, previous_t=self.previous_t)
+        return parse_frame(record, source=self.source, index=index, road=self.road, previous_t=self.previous_t,
+                           on_unknown=self._unknown)
+
+    def _unknown(self, unknown: UnknownField) -> None:
+        """A key the format does not name: ignored, and reported the first time its field is seen."""
+        if self.on_unknown is not None and unknown.pattern not in self.unknown_fields:
+            self.unknown_fields.add(unknown.pattern)
+            self.on_unknown(unknown)
 
     def _carry(self, model, frame: Frame) -> None:
         """Keep the fluents for the next frame and bring the memory in line with the KB: a filter
@@ -220,7 +230,7 @@ class Assessor:
         return {
             "road": self.road, "carried": [[symbol_tree(x) for x in fluent] for fluent in self.carried],
             "previous_frame": self.previous_frame, "previous_t": self.previous_t,
-            "frames_seen": self.frames_seen, "last": self.last,
+            "frames_seen": self.frames_seen, "last": self.last, "unknown_fields": sorted(self.unknown_fields),
             "memory": (list(m.ids), [vars(x).copy() for x in m.meta], m.state.copy(), m.cov.copy(), m.time),
         }
 
@@ -230,6 +240,7 @@ class Assessor:
         self.carried = [[symbol_from_tree(x) for x in fluent] for fluent in state["carried"]]
         self.previous_frame, self.previous_t = state["previous_frame"], state["previous_t"]
         self.frames_seen, self.last = state["frames_seen"], state["last"]
+        self.unknown_fields = set(state["unknown_fields"])
         ids, meta, st, cov, t = state["memory"]
         m = self.memory
         m.ids, m.meta, m.state, m.cov, m.time = ids, [_Meta(**x) for x in meta], st, cov, t
