@@ -149,8 +149,10 @@ def test_summary_columns(scored):
 def test_random_answers_score_at_chance(scored):
     row = _row(scored["rows"], "rand", "all")
     assert int(row["n"]) > 200
-    assert abs(float(row["kappa"])) < 0.15
-    assert abs(float(row["baseline_kappa"])) < 0.15
+    # within each query kind a random answerer agrees at chance; Cohen's kappa over all answers
+    # credits it with answering a yes/no question with yes or no, a count with a count
+    assert abs(float(row["kappa_by_query"])) < 0.15
+    assert float(row["kappa"]) > float(row["kappa_by_query"]) + 0.05
 
 
 def test_the_simulated_participant_agrees_with_situ_beyond_the_baseline(scored):
@@ -196,15 +198,20 @@ def test_fit_recovers_the_participants_retention(fitted):
 # --------------------------------------------------------------------------- the parts
 
 
-def test_kappa_is_cohens_with_chance_within_each_kind():
+def test_kappa_is_cohens_and_by_query_takes_chance_within_each_kind():
     # Cohen's classic 2x2 example: 20 yes/yes, 5 yes/no, 10 no/yes, 15 no/no: po 0.7, pe 0.5, kappa 0.4
     pairs = ([("q", "yes", "yes")] * 20 + [("q", "yes", "no")] * 5 + [("q", "no", "yes")] * 10
              + [("q", "no", "no")] * 15)
     assert sagat.kappa(pairs) == pytest.approx(0.4)
-    # two kinds: chance agreement per kind (answers to different questions never agree by chance)
+    assert sagat.kappa(pairs, by_kind=True) == pytest.approx(0.4)
+    # two kinds, Cohen's kappa: the chance agreement from the answer frequencies over all 52 pairs
+    # (A: 25 yes, 25 no, 1 a, 1 b; B: 30 yes, 20 no, 1 a, 1 b)
     both = pairs + [("r", "a", "a"), ("r", "b", "b")]
-    po, pe = 37 / 52, (50 / 52) * 0.5 + (2 / 52) * 0.5
+    po, pe = 37 / 52, (25 * 30 + 25 * 20 + 1 + 1) / 52 ** 2
     assert sagat.kappa(both) == pytest.approx((po - pe) / (1 - pe))
+    # by query: chance agreement per kind (answers to different questions never agree by chance)
+    pe_by_kind = (50 / 52) * 0.5 + (2 / 52) * 0.5
+    assert sagat.kappa(both, by_kind=True) == pytest.approx((po - pe_by_kind) / (1 - pe_by_kind))
     assert sagat.kappa([("q", "yes", "yes")] * 3) is None          # undefined: chance agreement 1
     assert sagat.kappa([]) is None
 

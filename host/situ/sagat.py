@@ -42,7 +42,7 @@ SUMMARY_COLUMNS = ["participant", "level", "n", "sagat_score", "agreement", "kap
                    "error_precision", "error_recall"]
 # Beyond the contract's columns: the baseline "the driver knows everything" (predicted = truth)
 # and situ's score of the level at the freezes against the participant's score there.
-EXTRA_COLUMNS = ["baseline_agreement", "baseline_kappa", "freezes", "situ_score_mean", "situ_score_r"]
+EXTRA_COLUMNS = ["baseline_agreement", "baseline_kappa", "kappa_by_query", "freezes", "situ_score_mean", "situ_score_r"]
 # The columns of `situ sagat fit --out` after the participant, the grid's constants and n.
 FIT_METRICS = ["agreement", "kappa", "sagat_score", "error_precision", "error_recall"]
 FREEZE_COLUMNS = ["participant", "drive", "t", "level", "n", "sagat_score", "agreement", "situ_score"]
@@ -396,19 +396,20 @@ def join(answers: list[dict], results: list[dict]) -> tuple[list[Item], list[dic
     return items, unmatched
 
 
-def kappa(pairs: list[tuple[str, str, str]]) -> float | None:
-    """Cohen's kappa of (kind, rater A, rater B) answers, the chance agreement taken within each
-    query kind (answers to different kinds of questions never agree by chance; with one kind this
-    is Cohen's kappa). None when undefined (chance agreement 1)."""
+def kappa(pairs: list[tuple[str, str, str]], *, by_kind: bool = False) -> float | None:
+    """Cohen's kappa of (kind, rater A, rater B) answers: the chance agreement from the two raters'
+    answer frequencies over all pairs. With by_kind, the chance agreement is taken within each
+    query kind instead (answers to different kinds of questions never agree by chance; with one
+    kind the two are equal). None when undefined (chance agreement 1)."""
     n = len(pairs)
     if not n:
         return None
     observed = sum(a == b for _, a, b in pairs) / n
-    by_kind: dict[str, list[tuple[str, str]]] = defaultdict(list)
+    by_kind_: dict[str, list[tuple[str, str]]] = defaultdict(list)
     for kind, a, b in pairs:
-        by_kind[kind].append((a, b))
+        by_kind_[kind if by_kind else ""].append((a, b))
     chance = 0.0
-    for group in by_kind.values():
+    for group in by_kind_.values():
         m = len(group)
         ca, cb = Counter(a for a, _ in group), Counter(b for _, b in group)
         chance += m / n * sum(ca[c] * cb[c] for c in ca) / (m * m)
@@ -435,6 +436,7 @@ def metrics(items: list[Item]) -> dict:
         "sagat_score": _share(truth_ok),
         "agreement": _share(agree),
         "kappa": kappa([(query_kind(i.query), i.predicted, i.answer) for i in items]),
+        "kappa_by_query": kappa([(query_kind(i.query), i.predicted, i.answer) for i in items], by_kind=True),
         "error_precision": tp / predicted_errors if predicted_errors else None,
         "error_recall": tp / actual_errors if actual_errors else None,
         "baseline_agreement": _share(truth_ok),
