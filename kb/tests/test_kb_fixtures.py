@@ -44,6 +44,15 @@ def test_every_rule_file_has_fixtures():
         assert folder.is_dir() and any(folder.glob("*.lp")), f"no fixtures for kb/{rel} (expected in {folder})"
 
 
+def test_no_rule_or_fixture_file_name_is_used_twice():
+    # DESIGN: #include resolves the working directory first, so a name used twice under kb/ can
+    # make `clingo` run from one folder read another file than the one meant
+    names: dict[str, list[str]] = {}
+    for path in sorted(kb_dir().rglob("*.lp")):
+        names.setdefault(path.name, []).append(str(path.relative_to(kb_dir())))
+    assert not {name: paths for name, paths in names.items() if len(paths) > 1}
+
+
 def test_every_input_predicate_is_declared():
     """kb/main.lp with no facts grounds without a single warning (inputs.lp #defines every input)."""
     messages = []
