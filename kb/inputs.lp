@@ -37,6 +37,11 @@ Lane L ends at station S (cm), e.g. at a construction site.
 *%
 #defined lane_end/2.
 
+%*! against_reference_line
+The ego car drives against the direction of the OpenDRIVE reference line of its road (on lanes with positive ids: in right-hand traffic the carriageway left of the reference line). Left and right across the lanes are then mirrored (domain/lanes.lp lateral/2): lane 1 is next to the reference line on the driver's left, lane 2 right of lane 1, lane -1 left of lane 1. Absent: the ego car drives along the reference line (lane -1 next to it on the driver's left, lane -2 right of -1, lane 1 left of -1). Lane ids stay as on the road either way.
+*%
+#defined against_reference_line/0.
+
 %*! ego(E)
 E is the ego vehicle.
 *%

@@ -1,7 +1,8 @@
 """Input in map coordinates (CONTRACT.md): scenes placed on the lanes of the two esmini OpenDRIVE maps
 (fixtures/maps/) by sampling the lane shapes with sumolib give the stations, lanes, relations and
 gaps of the same scenes written in road coordinates; stations continue through a merge junction;
-a lane that stops while the route goes on is a lane end; what is left out is reported."""
+a lane that stops while the route goes on is a lane end; what is left out is reported; a drive
+against the reference line keeps the road's positive lane ids, with left, right and y mirrored."""
 
 from __future__ import annotations
 
@@ -163,6 +164,12 @@ def test_stations_continue_through_the_merge_junction(merge):
     relations = {r["id"]: r for r in out[0]["world"]["relations"]}
     assert relations["ahead"]["long"] == "ahead" and relations["ahead"]["lane"] == "same"
     assert relations["ahead"]["order"] == 2 and relations["in_junction"]["order"] == 1
+    # y: lane -1's centre, half its width right of the reference line, in the junction too
+    centre = -merge.net.getLane("-2_2").getWidth() / 2
+    for record in projected:
+        ys = {v["ID"]: v["position"][1] for v in record["vehicles"]}
+        assert ys["ahead"] == pytest.approx(centre, abs=0.05)
+        assert ys["in_junction"] == pytest.approx(centre, abs=0.05)
     assert relations["right"]["long"] == "behind" and relations["right"]["lane"] == "right"
 
 
@@ -215,12 +222,14 @@ def test_curved_motorway_in_map_and_road_coordinates_agree(split):
 
 
 def test_on_a_curve_against_x_vehicles_are_ordered_by_station(split):
-    # the left-hand carriageway runs towards -x and curves: what is ahead has the smaller x
+    # the left-hand carriageway runs towards -x and curves: what is ahead has the smaller x. It is
+    # driven against road 5's reference line: its lanes keep their ids, 1 next to the median (SUMO
+    # index 1, the driver's left) and 2 (index 0, the driver's right)
     edges = ["5", "1#3", "1#2", "1#1", "1#0", "0#3"]
     st = route_stations(split, edges)
-    ego = ("ego", "5_1", 30.0, -1, 30.0)
-    others = [("near", "5_1", 60.0, -1, 60.0), ("far", "1#2_1", 10.0, -1, st["1#2"] + 10.0),
-              ("behind", "5_0", 5.0, -2, 5.0)]
+    ego = ("ego", "5_1", 30.0, 1, 30.0)
+    others = [("near", "5_1", 60.0, 1, 60.0), ("far", "1#2_1", 10.0, 1, st["1#2"] + 10.0),
+              ("behind", "5_0", 5.0, 2, 5.0)]
     map_frames, road_frames = scene(split, ego, others)
     projection, projected = project_all(split, map_frames)
     xs = {v["ID"]: v["position"][0] for v in map_frames[0]["vehicles"]}
@@ -230,29 +239,90 @@ def test_on_a_curve_against_x_vehicles_are_ordered_by_station(split):
     relations = {r["id"]: r for r in out[0]["world"]["relations"]}
     assert (relations["near"]["long"], relations["near"]["order"]) == ("ahead", 1)
     assert (relations["far"]["long"], relations["far"]["order"]) == ("ahead", 2)
-    assert relations["behind"]["long"] == "behind"
+    assert relations["behind"]["long"] == "behind" and relations["behind"]["lane"] == "right"
 
 
 def test_a_lane_drop_becomes_a_lane_end(split):
     # on the left-hand carriageway, the lane that the on-ramp (road 8) adds narrows and stops at the
-    # end of lane section 1#1; the ego car drives against the reference line: its lanes are numbered
-    # as seen from its seat (-1 its leftmost), and the added lane is left of -1 in SUMO's network
+    # end of lane section 1#1; the ego car drives against the reference line: the lanes keep the ids
+    # of road 5 (1 the ego car's, next to the median on its left; 2 right of it), and the added lane,
+    # left of lane 1 in SUMO's network (the highest index), takes the next id outward on the left: -1
     edges = ["5", "1#3", "1#2", "1#1", "1#0"]
     st = route_stations(split, edges)
     network = split
     ex, ey, eh = lane_point(network, "5_1", 20.0)
     projection = MapProjection.for_drive(network, [(ex, ey, eh)])
-    assert projection.route.edges[:5] == edges and projection.route.mirrored
+    assert projection.route.edges[:5] == edges and projection.route.against_reference_line
     road = projection.road_record()["road"]
+    assert road["driving"] == "against_reference_line" and road["lanes"] == [-1, 1, 2]
     dropped = network.lanes[network.lane_index["1#1_2"]]
+    assert dropped.index == len(network.edge("1#1").getLanes()) - 1          # the leftmost lane of 1#1
     lane = int(projection.route.chain[network.lane_index["1#1_2"]])
-    assert {"lane": lane, "x": pytest.approx(st["1#1"] + length(split, "1#1"), abs=0.01)} in road["lane_ends"]
-    assert lane in road["lanes"] and dropped.width < 3.0
+    assert lane == -1
+    assert road["lane_ends"] == [{"lane": -1, "x": pytest.approx(st["1#1"] + length(split, "1#1"), abs=0.01)}]
+    assert dropped.width < 3.0
     # a vehicle on it is on that lane, before its end
     x, y, h = lane_point(network, "1#1_2", 10.0)
     out, warnings = projection.project(map_frame(0.0, (ex, ey, eh), [thing("v", x, y, h)]), 0)
     assert warnings == [] and out["vehicles"][0]["lane"] == lane
     assert out["vehicles"][0]["position"][0] == pytest.approx(st["1#1"] + 10.0, abs=0.01)
+
+
+def left_of_ego(record: dict, vehicle: dict) -> float:
+    """How far (m) a vehicle of a map record is to the ego car's left, across its heading (map geometry)."""
+    (ex, ey, _), (vx, vy, _) = record["ego"]["position"], vehicle["position"]
+    h = record["ego"]["orientation"][2]
+    return -math.sin(h) * (vx - ex) + math.cos(h) * (vy - ey)
+
+
+def test_a_drive_against_the_reference_line_keeps_the_positive_lane_ids(tmp_path, split):
+    # The ego car starts on lane section 1#2 of the left-hand carriageway of road 1, which it drives
+    # against the road's reference line: road 1's lanes there are 1 (next to the median, the
+    # driver's left; SUMO index 2), 2 (the middle, index 1) and 3 (the outer, the driver's right;
+    # index 0), each 3 m wide. They keep these ids: lane 1 is to the left of lane 2 and lane 3 to its
+    # right, and y (to the driver's left, from the reference line at the median) is -1.5, -4.5 and
+    # -7.5 at their centres. Lane 1 narrows in section 1#1 and stops at its end: a lane end.
+    network = split
+    edges = ["5", "1#3", "1#2", "1#1", "1#0"]
+    st = route_stations(split, edges)
+    ego = ("ego", "1#2_1", 10.0, 2, st["1#2"] + 10.0)
+    others = [("left", "1#2_2", 10.0, 1, st["1#2"] + 10.0), ("right", "1#2_0", 10.0, 3, st["1#2"] + 10.0),
+              ("ahead", "1#2_1", 25.0, 2, st["1#2"] + 25.0), ("far_left", "1#1_2", 20.0, 1, st["1#1"] + 20.0)]
+    map_frames, road_frames = scene(network, ego, others)
+    projection, projected = project_all(network, map_frames)
+    assert projection.route.edges[:5] == edges
+    road = projection.road_record()["road"]
+    assert road["driving"] == "against_reference_line"
+    assert road["lanes"] == [1, 2, 3]                                            # from the driver's left
+    assert road["lane_ends"] == [{"lane": 1, "x": pytest.approx(st["1#1"] + length(split, "1#1"), abs=0.01)}]
+    assert network.lanes[network.lane_index["1#1_2"]].width < 3.0                # lane 1 narrows there
+    check_projection(projected, road_frames)
+    out = assert_same_assessment(projection, projected, road_frames)
+
+    # y: to the driver's left, from the reference line; the map's lateral offsets agree
+    p = projected[0]
+    ys = {v["ID"]: v["position"][1] for v in p["vehicles"]}
+    assert p["ego"]["position"][1] == pytest.approx(-4.5, abs=0.05)
+    assert ys["left"] == pytest.approx(-1.5, abs=0.05) and ys["right"] == pytest.approx(-7.5, abs=0.05)
+    raw = {v["ID"]: v for v in map_frames[0]["vehicles"]}
+    for vid in ("left", "right"):
+        assert ys[vid] - p["ego"]["position"][1] == pytest.approx(left_of_ego(map_frames[0], raw[vid]), abs=0.05)
+    assert left_of_ego(map_frames[0], raw["left"]) > 2.5 and left_of_ego(map_frames[0], raw["right"]) < -2.5
+
+    # the KB orders the lanes as the driver sees them
+    for frame in out:
+        relations = {r["id"]: r["lane"] for r in frame["world"]["relations"]}
+        assert relations == {"left": "left", "right": "right", "ahead": "same", "far_left": "left"}
+
+    # the same through a recording (situ.sources.read_records, as `situ run` reads it)
+    path = write_recording(tmp_path, map_frames)
+    records = list(read_records(path))
+    assert records[0]["road"]["driving"] == "against_reference_line"
+    assert records[1]["ego"]["current_lane"] == 2
+    assert {v["ID"]: v["lane"] for v in records[1]["vehicles"]} == {"left": 1, "right": 3, "ahead": 2, "far_left": 1}
+    assessed = [a.to_dict() for a in assess_records(records, source="drive")]
+    assert [{r["id"]: r["lane"] for r in a["world"]["relations"]} for a in assessed] == \
+        [{r["id"]: r["lane"] for r in a["world"]["relations"]} for a in out]
 
 
 def test_what_is_left_out_is_reported(merge):

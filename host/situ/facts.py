@@ -45,6 +45,10 @@ class LaneEndFact(Predicate, name="lane_end"):
     station = IntegerField
 
 
+class AgainstReferenceLine(Predicate, name="against_reference_line"):
+    """The ego car drives against the reference line of its road (the road line's `driving`)."""
+
+
 class EgoFact(Predicate, name="ego"):
     id = StringField
 
@@ -151,8 +155,8 @@ class Was(Predicate, name="was"):
     t = IntegerField
 
 
-INPUT_PREDICATES = [Now, Step, Clock, Lane, LaneEndFact, EgoFact, Entity, Dimension, Sensed,
-                    Predicted, RowNext, RowFirst, Fixation, FixationTime, AutomationState, TakeoverRequest,
+INPUT_PREDICATES = [Now, Step, Clock, Lane, LaneEndFact, AgainstReferenceLine, EgoFact, Entity, Dimension,
+                    Sensed, Predicted, RowNext, RowFirst, Fixation, FixationTime, AutomationState, TakeoverRequest,
                     TimeUntilOddBoundary, CriticalityLevel, TakeoverReason, Audio, Indicator,
                     SpeedLimit, Was]
 _UNIFIER = SymbolPredicateUnifier(predicates=INPUT_PREDICATES)
@@ -174,6 +178,7 @@ SENSED = Function("sensed")
 PREDICTED = Function("predicted")
 LEFT = Function("left")
 RIGHT = Function("right")
+AGAINST_REFERENCE_LINE = Function("against_reference_line")
 
 
 class Symbols:
@@ -292,6 +297,8 @@ def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
     if road is not None:
         for end in road.lane_ends:
             out.append(Function("lane_end", [N(end.lane), Number(cm(end.x))]))
+        if road.against_reference_line:   # the KB orders the lanes mirrored (domain/lanes.lp)
+            out.append(AGAINST_REFERENCE_LINE)
 
     # The candidate rows of each lane in station order (ties: sensed first, then by id).
     for lane, lane_rows in rows.items():

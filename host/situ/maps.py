@@ -26,9 +26,12 @@ concern at the source boundary):
   lanes), so ahead/behind and gaps stay right through a merge. The roads that feed into the route
   (an on-ramp) get stations counted back from where they join. Lanes are followed from edge to edge
   by the lane connections: a lane keeps its id along the route; the ids are the OpenDRIVE ids of the
-  road the ego car starts on (negated when the ego car drives against the road's reference line, so
-  -1 is always its leftmost lane), a lane that joins later takes the id it has there if that fits
-  the order of the lanes, else the next id outward (left of -1 come 1, 2, as in kb/domain/lanes.lp).
+  road the ego car starts on, as they are, and a lane that joins later takes the id it has there if
+  that fits the order of the lanes, else the next id outward (as kb/domain/lanes.lp orders them).
+  When the ego car drives against that road's reference line (its lanes have positive ids), the
+  road line says so (``"driving": "against_reference_line"``) and the lanes are ordered mirrored,
+  as the KB then orders them: lane 1 is next to the reference line on the driver's left, 2 right of
+  1, -1 left of 1; lateral positions (`y`, to the driver's left) follow the same order.
   A lane that stops while the route goes on (a lane drop, the end of an acceleration lane, an exit
   lane at a split) is a lane end at the station where it stops.
 - `MapProjection.project`: one frame record in map coordinates -> the record in road coordinates,
@@ -316,13 +319,19 @@ def _via_connections(net, lane_id: str) -> list[tuple[str, str]]:
 # ---------------------------------------------------------------------------
 # The ego car's route
 
-def _lat(lane: int) -> int:
-    """kb/domain/lanes.lp lateral/2: -2 -> -2, -1 -> -1, 1 -> 0, 2 -> 1."""
+def _lat(lane: int, against: bool = False) -> int:
+    """kb/domain/lanes.lp lateral/2, the lanes from right to left as the driver sees them: along the
+    reference line -2 -> -2, -1 -> -1, 1 -> 0, 2 -> 1; against it (`against`) mirrored: 2 -> -2,
+    1 -> -1, -1 -> 0, -2 -> 1."""
+    if against:
+        lane = -lane
     return lane if lane < 0 else lane - 1
 
 
-def _unlat(i: int) -> int:
-    return i if i < 0 else i + 1
+def _unlat(i: int, against: bool = False) -> int:
+    """The lane of lateral index i (the inverse of _lat)."""
+    lane = i if i < 0 else i + 1
+    return -lane if against else lane
 
 
 @dataclass
@@ -343,11 +352,17 @@ class Route:
     opposite: np.ndarray                              # per lane: the opposite carriageway of the route
     lanes: list[int] = field(default_factory=list)
     lane_ends: list[LaneEndInfo] = field(default_factory=list)
-    mirrored: bool = False
+    against_reference_line: bool = False              # the ego car's first road is driven against it
 
     def road_record(self) -> dict:
-        return {"road": {"lanes": sorted(self.lanes, reverse=True),
-                         "lane_ends": [{"lane": e.lane, "x": round(e.x, 3)} for e in self.lane_ends]}}
+        """The road line of the route; with ``"driving": "against_reference_line"`` when the ego car
+        drives against the reference line of the road it starts on."""
+        road = {"lanes": sorted(self.lanes, key=lambda lane: _lat(lane, self.against_reference_line),
+                                reverse=True),
+                "lane_ends": [{"lane": e.lane, "x": round(e.x, 3)} for e in self.lane_ends]}
+        if self.against_reference_line:
+            road["driving"] = "against_reference_line"
+        return {"road": road}
 
 
 def _connections(edge_a, edge_b) -> list[tuple[int, int, str]]:
@@ -449,11 +464,12 @@ def build_route(network: RoadNetwork, ego_edges: Sequence[str]) -> Route:
     k0 = next(k for k, e in enumerate(route) if e is first_visited)
     e0 = route[k0]
     odr0 = [network.lanes[li[lane.getID()]].odr for lane in e0.getLanes()]
-    mirrored = all(x > 0 for x in odr0)
-    sign = -1 if mirrored else 1
+    # driven against the reference line: its lanes have positive ids (an edge holds the lanes of one
+    # side of its road); the ids stay as they are, their lateral order is mirrored (_lat)
+    against = all(x > 0 for x in odr0)
 
     def desired(lane) -> int:
-        return sign * network.lanes[li[lane.getID()]].odr
+        return network.lanes[li[lane.getID()]].odr
 
     ids_of: list[dict[int, int]] = [dict() for _ in route]   # per route edge: lane index -> id
     ids_of[k0] = {lane.getIndex(): desired(lane) for lane in e0.getLanes()}
@@ -472,8 +488,8 @@ def build_route(network: RoadNetwork, ego_edges: Sequence[str]) -> Route:
             right = max((j for j in known if j < i), default=None)
             left = min((j for j in known if j > i), default=None)
             fits = (want not in known.values()
-                    and (right is None or _lat(want) > _lat(known[right]))
-                    and (left is None or _lat(want) < _lat(known[left])))
+                    and (right is None or _lat(want, against) > _lat(known[right], against))
+                    and (left is None or _lat(want, against) < _lat(known[left], against)))
             if fits:
                 known[i] = want
         for _ in range(len(lanes)):                       # the rest next to a known neighbour
@@ -482,9 +498,9 @@ def build_route(network: RoadNetwork, ego_edges: Sequence[str]) -> Route:
                 if i in known:
                     continue
                 if i + 1 in known:
-                    known[i] = _unlat(_lat(known[i + 1]) - 1)
+                    known[i] = _unlat(_lat(known[i + 1], against) - 1, against)
                 elif i - 1 in known:
-                    known[i] = _unlat(_lat(known[i - 1]) + 1)
+                    known[i] = _unlat(_lat(known[i - 1], against) + 1, against)
         for lane in lanes:
             known.setdefault(lane.getIndex(), desired(lane))
 
@@ -536,18 +552,21 @@ def build_route(network: RoadNetwork, ego_edges: Sequence[str]) -> Route:
             chain[x] = ids_of[k][lane.getIndex()]
             station0[x] = starts[k]
             scale[x] = 1.0
-            centre[x] = _centre(ids_of[k], widths, lane.getIndex())
-        if k + 1 < len(route):
-            gap = gaps[k]
-            for fi, ti, via in _connections(edge, route[k + 1]):
-                x = li.get(via)
-                if x is None:
-                    continue
-                info = network.lanes[x]
-                chain[x] = ids_of[k + 1][ti]
-                station0[x] = starts[k] + edge.getLength()
-                scale[x] = gap / info.length if info.length > 0 else 1.0
-                centre[x] = centre[li[route[k + 1].getLanes()[ti].getID()]] if route[k + 1].getLanes()[ti].getID() in li else 0.0
+            centre[x] = _centre(ids_of[k], widths, lane.getIndex(), against)
+    # a junction lane between two route edges: the id and the centre of the lane it leads into
+    # (after the loop above, which gives the centres of every route edge's lanes)
+    for k, edge in enumerate(route[:-1]):
+        gap = gaps[k]
+        for fi, ti, via in _connections(edge, route[k + 1]):
+            x = li.get(via)
+            if x is None:
+                continue
+            info = network.lanes[x]
+            chain[x] = ids_of[k + 1][ti]
+            station0[x] = starts[k] + edge.getLength()
+            scale[x] = gap / info.length if info.length > 0 else 1.0
+            target = li.get(route[k + 1].getLanes()[ti].getID())
+            centre[x] = centre[target] if target is not None else 0.0
     on_route = {e.getID() for e in route}
     feeders = []
     for k, edge in enumerate(route):
@@ -599,17 +618,18 @@ def build_route(network: RoadNetwork, ego_edges: Sequence[str]) -> Route:
     ends = sorted({(e.lane, round(e.x, 3)) for e in ends})
     return Route(edges=[e.getID() for e in route], starts=starts, chain=chain, station0=station0, scale=scale,
                  centre=centre, opposite=opposite, lanes=lanes,
-                 lane_ends=[LaneEndInfo(lane, x) for lane, x in ends], mirrored=mirrored)
+                 lane_ends=[LaneEndInfo(lane, x) for lane, x in ends], against_reference_line=against)
 
 
-def _centre(ids: dict[int, int], widths: dict[int, float], index: int) -> float:
-    """Lateral position (m, left positive) of a lane's centre: the boundary between lanes -1 and 1
-    (the reference line) is 0, the lanes' widths are summed outward from it."""
-    mine = _lat(ids[index])
+def _centre(ids: dict[int, int], widths: dict[int, float], index: int, against: bool = False) -> float:
+    """Lateral position (m, to the driver's left positive) of a lane's centre: the boundary between
+    lanes -1 and 1 (the reference line) is 0, the lanes' widths are summed outward from it in the
+    driver's order of the lanes (`_lat`: mirrored when driving against the reference line)."""
+    mine = _lat(ids[index], against)
     if mine < 0:
-        inner = sum(widths[i] for i, v in ids.items() if mine < _lat(v) < 0)
+        inner = sum(widths[i] for i, v in ids.items() if mine < _lat(v, against) < 0)
         return -(inner + widths[index] / 2)
-    inner = sum(widths[i] for i, v in ids.items() if 0 <= _lat(v) < mine)
+    inner = sum(widths[i] for i, v in ids.items() if 0 <= _lat(v, against) < mine)
     return inner + widths[index] / 2
 
 

@@ -347,7 +347,8 @@ def key_frames(assessments: list[dict], row: dict) -> list[tuple[str, dict]]:
 def plot_birdseye(assessments: list[dict], row: dict, title: str, records: list[dict] | None = None) -> list[tuple[str, dict, str]]:
     """The road from above at each key frame: (label, assessment, PNG) per frame, on one lane layout."""
     frames = key_frames(assessments, row)
-    centres = sv.lane_centres([a for _, a in frames]) or sv.lane_centres(assessments)
+    against = sv.against_reference_line(records)
+    centres = sv.lane_centres([a for _, a in frames], against) or sv.lane_centres(assessments, against)
     return [(label, a, _png(birdseye_figure(assessments, row, f"{title}: {label}", records, [(label, a)], centres)))
             for label, a in frames]
 
@@ -371,7 +372,8 @@ def birdseye_figure(assessments: list[dict], row: dict, title: str, records: lis
     if not frames:
         return None
     plt = _plt()
-    centres = centres or sv.lane_centres([a for _, a in frames]) or sv.lane_centres(assessments)
+    against = sv.against_reference_line(records)
+    centres = centres or sv.lane_centres([a for _, a in frames], against) or sv.lane_centres(assessments, against)
     records_by_t = {round(float(r["t"]), 6): r for r in records or [] if "t" in r}
     fig, axes = plt.subplots(len(frames), 1, figsize=(11, 2.3 * len(frames) + 0.9), squeeze=False)
     for ax, (label, a) in zip(axes[:, 0], frames):

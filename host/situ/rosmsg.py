@@ -453,6 +453,10 @@ def record_to_road(record: Mapping, flavour, stamp_ns: int = 0, frame_id: str = 
     road = _get(record, "road", "")
     if not isinstance(road, Mapping):
         raise MessageError("expected an object", "road")
+    if road.get("driving", "along_reference_line") != "along_reference_line":
+        # dropping it would turn left and right round (kb/domain/lanes.lp): refuse instead
+        raise MessageError(f"{road.get('driving')!r}: situ_msgs/Road has no field for the driving direction "
+                           "(only roads driven along the reference line can be sent)", "road.driving")
     lanes = [_int(x, f"road.lanes[{i}]") for i, x in enumerate(_list(road.get("lanes") or [], "road.lanes"))]
     ends = []
     for i, le in enumerate(_list(road.get("lane_ends", []), "road.lane_ends")):

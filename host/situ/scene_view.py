@@ -108,9 +108,21 @@ def parse_element(element: str | None) -> tuple[str, list[str]]:
     return "vehicle", [e]
 
 
-def lane_centres(assessments: list[dict]) -> dict[int, float]:
+def against_reference_line(records: list[dict] | None) -> bool:
+    """Whether a recording's road line says the ego car drives against the reference line
+    (``"driving": "against_reference_line"``, docs/FORMATS.md): its lanes are then ordered mirrored."""
+    for r in records or []:
+        road = r.get("road") if isinstance(r, dict) else None
+        if isinstance(road, dict):
+            return road.get("driving") == "against_reference_line"
+    return False
+
+
+def lane_centres(assessments: list[dict], against: bool = False) -> dict[int, float]:
     """lane id -> centre offset y (the median of the positions seen on it, both views); lanes
-    seen on neither side of a known one are filled in at LANE_WIDTH spacing."""
+    seen on neither side of a known one are filled in at LANE_WIDTH spacing, in the order of
+    kb/domain/lanes.lp as the driver sees it (y to the driver's left; along the reference line 2 is
+    left of 1 and -2 right of -1; `against` it mirrored: 2 right of 1, -2 left of -1)."""
     ys: dict[int, list[float]] = {}
     for a in assessments:
         for view in ("world", "driver"):
@@ -125,7 +137,8 @@ def lane_centres(assessments: list[dict]) -> dict[int, float]:
             if lane == 0 or lane in centres:
                 continue
             ref = min(centres, key=lambda l: abs(l - lane))
-            centres[lane] = centres[ref] - (abs(lane) - abs(ref)) * LANE_WIDTH * (1 if lane < 0 else -1)
+            outward = (1 if lane < 0 else -1) * (-1 if against else 1)   # 1: a higher |id| lies right
+            centres[lane] = centres[ref] - (abs(lane) - abs(ref)) * LANE_WIDTH * outward
     return dict(sorted(centres.items()))
 
 

@@ -80,12 +80,14 @@ class FoxgloveScene:
         self._lanes: list[int] = []
         self._lane_ends: dict[int, float] = {}
         self._lane_ys: dict[int, list[float]] = {}
+        self._against = False   # the road line's "driving": the lanes are ordered mirrored
 
     def set_road(self, record: dict) -> None:
         """The lanes and lane ends of a road record (``{"road": ...}``)."""
         road = record.get("road") or {}
         self._lanes = sorted((int(lane) for lane in road.get("lanes") or []), key=abs)
         self._lane_ends = {int(e["lane"]): float(e["x"]) for e in road.get("lane_ends") or []}
+        self._against = road.get("driving") == "against_reference_line"
 
     def log(self, record: dict, assessment: Any) -> bool:
         """Log one frame (an Assessment or its dict) on the three channels; False (nothing logged)
@@ -144,7 +146,10 @@ class FoxgloveScene:
         centres = {}
         for lane in lanes:
             ys = self._lane_ys.get(lane)
-            centres[lane] = median(ys) if ys else math.copysign((abs(lane) - 0.5) * sv.LANE_WIDTH, lane)
+            # a lane without positions: at its place across the road, positive ids left of the
+            # reference line (y > 0), negative ones right; mirrored when driving against it
+            side = -lane if self._against else lane
+            centres[lane] = median(ys) if ys else math.copysign((abs(lane) - 0.5) * sv.LANE_WIDTH, side)
         return dict(sorted(centres.items()))
 
     def _road(self, stamp, ego_x: float):
