@@ -27,6 +27,7 @@
 #show free/4.
 #show occurs_at/3.
 #show holds_at/4.
+#show value_unit/3.
 #show possible/3.
 #show keep_speed/3.
 #show divergence/4.

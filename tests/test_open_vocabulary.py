@@ -28,6 +28,10 @@ divergence(fast_approach, E, prio_fast_approach, T) :-
     ego(Ego), at(world, Ego, _, _, _, VE, T), V > VE.
 % One number for perception and interpretation.
 score(overall, (A + B) / 2, T) :- score(l1, A, T), score(l2, B, T).
+% A fluent that carries a quantity: the ego car's speed (cm/s) when the take-over request came.
+fluent_unit(speed_at_request, cms).
+initiates(world, takeover_request_start, speed_at_request, V, T) :-
+    occurs_at(world, takeover_request_start, T), ego(E), at(world, E, _, _, _, V, T).
 """
 
 
@@ -82,6 +86,20 @@ def test_a_new_divergence_kind_and_score_level_reach_run_batch_and_report(expert
     assert report.returncode == 0, report.stderr
     text = html.read_text(encoding="utf-8")
     assert "OVERALL mean" in text and "fast_approach" in text
+
+
+def test_a_new_fluent_with_a_unit_reaches_the_output_in_si(expert_kb, drives):
+    env = {**os.environ, "SITU_KB": str(expert_kb)}
+    run = _run(["run", str(drives / "drive.jsonl"), "--recycle-every", "0"], env=env)
+    assert run.returncode == 0, run.stderr
+    records = [json.loads(x) for x in (drives / "drive.jsonl").read_text().splitlines()]
+    frames = [r for r in records if "ego" in r]
+    tor = next(i for i, f in enumerate(frames) if f["automation"]["takeover_request"])
+    speed = frames[tor]["ego"]["velocities"][0]          # m/s, as the input gives it
+    values = [next((f["value"] for f in json.loads(x)["world"]["fluents"] if f["fluent"] == "speed_at_request"),
+                   None) for x in run.stdout.splitlines()]
+    assert values[tor - 1] is None
+    assert values[tor] == pytest.approx(speed, abs=0.01) and values[-1] == values[tor]   # carried, in m/s
 
 
 def test_the_kb_without_the_rule_has_neither(drives):

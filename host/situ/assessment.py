@@ -284,8 +284,12 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
     for (w, eid), entry in rel.items():
         views[w].relations.append(Relation(eid, entry["long"], entry["lane"], entry["order"]))
 
+    # a fluent whose values the KB declares with a unit (value_unit/3: ms, cm, cms) gets them in SI
+    factors = {f.name: UNITS[u.name] for f, u in model.get("value_unit") if u.name in UNITS}
     for w, f, v in model.get("holds_at"):
-        view_of(w).fluents.append({"fluent": text(f), "value": value(v)})
+        factor = factors.get(f.name) if f.type == SymbolType.Function else None
+        shown = round(v.number * factor, 6) if factor is not None and v.type == SymbolType.Number else value(v)
+        view_of(w).fluents.append({"fluent": text(f), "value": shown})
     for w, e in model.get("occurs_at"):
         view_of(w).events.append(text(e))
     for w, l1, l2, loc in model.get("ego_lane_change"):

@@ -4,7 +4,7 @@
 % Input : was/4 (the values at the previous frame, carried by the host),
 %         step/2, now/1, occurs_at/3, initiates/5, terminates/4, releases/3,
 %         initially/3 (from the task and epistemic files).
-% Output: holds_at/4 at the current frame T, first_frame/1.
+% Output: holds_at/4 at the current frame T, first_frame/1, value_unit/3.
 %
 % Fluents are functional: holds_at(W,F,V,T) says fluent F has value V in view
 % W at frame T. An event at T takes effect at T (it happened between P and T):
@@ -25,6 +25,16 @@
 #defined terminates/4.
 #defined releases/3.
 #defined initially/3.
+
+%*! fluent_unit(F,U)
+The values of the fluents named F are quantities in the KB's integer unit U: ms (a time on the drive's clock), cm or cms (cm/s). Declared beside the fluent; the output gives such values in SI (seconds, metres, m/s).
+*%
+#defined fluent_unit/2.
+
+%*! value_unit(F,U,T)
+At frame T the values of the fluents named F are in unit U (fluent_unit/2): for the host, which reads a frame's atoms.
+*%
+value_unit(F, U, T) :- fluent_unit(F, U), now(T).
 
 %*! first_frame(T)
 T is the first frame of the drive: no state is carried into it.

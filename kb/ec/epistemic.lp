@@ -73,6 +73,7 @@ occurs_at(driver, sense(E), T) :- sense(E, T).
 initiates(driver, sense(E), known(E), true, T)     :- occurs_at(driver, sense(E), T).
 initiates(driver, sense(E), perceived(E), true, T) :- occurs_at(driver, sense(E), T).
 initiates(driver, sense(E), last_sensed(E), Ms, T) :- occurs_at(driver, sense(E), T), clock(T, Ms).
+fluent_unit(last_sensed, ms).
 
 %*! forget(E)
 Event: the driver forgets E, not having fixated it for longer than retention_ms.

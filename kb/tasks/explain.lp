@@ -29,6 +29,7 @@
 %*! sensed_since(E)
 World fluent: the time (ms) since when the sensors have seen E without a break (set when E appears, ended when it leaves).
 *%
+fluent_unit(sensed_since, ms).
 initiates(world, appear(E), sensed_since(E), Ms, T) :- occurs_at(world, appear(E), T), clock(T, Ms).
 terminates(world, leave(E), sensed_since(E), T) :- occurs_at(world, leave(E), T).
 
@@ -42,12 +43,14 @@ terminates(world, leave(E), last_lane_change(E), T) :- occurs_at(world, leave(E)
 %*! last_fixation(E)
 Driver fluent: when (ms) the driver last perceived E; unlike last_sensed(E) it outlives forgetting (until E is out of scope).
 *%
+fluent_unit(last_fixation, ms).
 initiates(driver, sense(E), last_fixation(E), Ms, T) :- occurs_at(driver, sense(E), T), clock(T, Ms).
 terminates(driver, out_of_scope(E), last_fixation(E), T) :- occurs_at(driver, out_of_scope(E), T).
 
 %*! last_look(L)
 Driver fluent: when (ms) the driver last perceived a vehicle on lane L.
 *%
+fluent_unit(last_look, ms).
 occurs_at(driver, look_at_lane(L), T) :- sense(E, T), lane_of(world, E, L, T).
 initiates(driver, look_at_lane(L), last_look(L), Ms, T) :- occurs_at(driver, look_at_lane(L), T), clock(T, Ms).
 

@@ -25,3 +25,9 @@ releases(world,r,1).
 % must_not: holds_at(world,r,true,1)
 % must_not: holds_at(world,f,false,1)
 % must_not: first_frame(1)
+% The KB's fluents with a unit (fluent_unit/2), at every frame: their times are on the clock in ms.
+% must: value_unit(last_sensed,ms,1)
+% must: value_unit(last_fixation,ms,1)
+% must: value_unit(last_look,ms,1)
+% must: value_unit(sensed_since,ms,1)
+% exact: value_unit/3

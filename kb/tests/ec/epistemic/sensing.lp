@@ -25,3 +25,4 @@ row_first(-1,r("a",sensed),1). row_next(-1,r("a",sensed),r("b",sensed),1).
 % must_not: sense("b",1)
 % must_not: holds_at(driver,known("b"),true,1)
 % must_not: holds_at(world,known("a"),true,1)
+% must: value_unit(last_sensed,ms,1)

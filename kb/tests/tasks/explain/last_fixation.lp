@@ -37,6 +37,7 @@ sensed("ego",-2,30250,-480,2500,102).
 row_first(-2,r("ego",sensed),102).
 % must: occurs_at(driver,sense("v"),20)
 % must: holds_at(driver,last_fixation("v"),2000,20)
+% must: value_unit(last_fixation,ms,20)
 % must: occurs_at(driver,forget("v"),101)
 % must: holds_at(driver,last_fixation("v"),2000,101)
 % must_not: holds_at(driver,last_sensed("v"),_,101)

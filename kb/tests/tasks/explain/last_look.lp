@@ -34,6 +34,7 @@ row_first(-2,r("ego",sensed),31). row_next(-2,r("ego",sensed),r("w",sensed),31).
 row_first(-1,r("v",sensed),31). row_next(-1,r("v",sensed),r("v",predicted),31).
 % must: occurs_at(driver,look_at_lane(-1),30)
 % must: holds_at(driver,last_look(-1),3000,30)
+% must: value_unit(last_look,ms,30)
 % must_not: occurs_at(driver,look_at_lane(-2),30)
 % must_not: holds_at(driver,last_look(-2),_,30)
 % must: holds_at(driver,last_look(-1),3000,31)

@@ -37,6 +37,7 @@ row_first(-2,r("ego",sensed),12).
 sensed("ego",-2,10750,-480,2500,13). sensed("v",-1,14750,-160,2500,13). fixation("v",0,13).
 row_first(-2,r("ego",sensed),13). row_first(-1,r("v",sensed),13).
 % must: occurs_at(world,appear("v"),10)
+% must: value_unit(sensed_since,ms,10)
 % must: holds_at(world,sensed_since("ego"),1000,10)
 % must: holds_at(world,sensed_since("v"),1000,10)
 % must: holds_at(world,sensed_since("v"),1000,11)
