@@ -172,10 +172,12 @@ because(K, change_lane(L1,L2,Loc), vehicle_absent, T) :- absent(_, K, L1, L2, Lo
 detail(K, change_lane(L1,L2,Loc), vehicle_absent, vehicle, X, T) :- absent(_, K, L1, L2, Loc, X, T).
 taken_by(W, K, L1, L2, gap(A,B), X, T) :- taken(W, K, L1, L2, gap(A,B), T), not moved_off(W, K, L1, L2, gap(A,B), T),
                                           next(W, A, X, T), X != B.
+% behind(B) is the space behind B, ahead(A) the space ahead of A: the vehicle in it is the
+% one directly behind B, directly ahead of A (not the rearmost or frontmost of the lane).
 taken_by(W, K, L1, L2, behind(B), X, T) :- taken(W, K, L1, L2, behind(B), T), not moved_off(W, K, L1, L2, behind(B), T),
-                                           first(W, L2, X, T), X != B.
+                                           next(W, X, B, T).
 taken_by(W, K, L1, L2, ahead(A), X, T)  :- taken(W, K, L1, L2, ahead(A), T), not moved_off(W, K, L1, L2, ahead(A), T),
-                                           last(W, L2, X, T), X != A.
+                                           next(W, A, X, T).
 taken_by(W, K, L1, L2, empty(L2), X, T) :- taken(W, K, L1, L2, empty(L2), T), first(W, L2, X, T).
 because(K, change_lane(L1,L2,Loc), location_taken, T) :- taken_by(_, K, L1, L2, Loc, _, T).
 % Neither: the vehicles that bound it are in place but leave no free space there

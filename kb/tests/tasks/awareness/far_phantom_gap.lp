@@ -17,3 +17,4 @@ row_next(-1,r("z",sensed),r("y",sensed),1). row_next(-1,r("y",sensed),r("y",pred
 % must: phantom(gap("x","y"),1)
 % must_not: relevant("x",1)
 % must_not: divergence(phantom_gap,gap("x","y"),80,1)
+% must_not: because(phantom_gap,gap("x","y"),_,1)
