@@ -178,7 +178,14 @@ taken_by(W, K, L1, L2, behind(B), X, T) :- taken(W, K, L1, L2, behind(B), T), no
                                            next(W, X, B, T).
 taken_by(W, K, L1, L2, ahead(A), X, T)  :- taken(W, K, L1, L2, ahead(A), T), not moved_off(W, K, L1, L2, ahead(A), T),
                                            next(W, A, X, T).
-taken_by(W, K, L1, L2, empty(L2), X, T) :- taken(W, K, L1, L2, empty(L2), T), first(W, L2, X, T).
+% A lane believed empty that is not: the vehicle on it nearest to the ego car (ties: the
+% smaller id), the one an HMI should point at.
+on_taken_lane(W, K, L1, L2, X, D, T) :- taken(W, K, L1, L2, empty(L2), T), at(W, X, L2, XX, _, _, T),
+                                        ego(E), at(W, E, _, XE, _, _, T), D = |XX - XE|.
+nearer_on_taken_lane(W, K, L1, L2, X, T) :- on_taken_lane(W, K, L1, L2, X, D, T), on_taken_lane(W, K, L1, L2, Y, DY, T),
+                                            (DY, Y) < (D, X).
+taken_by(W, K, L1, L2, empty(L2), X, T) :- on_taken_lane(W, K, L1, L2, X, _, T),
+                                           not nearer_on_taken_lane(W, K, L1, L2, X, T).
 because(K, change_lane(L1,L2,Loc), location_taken, T) :- taken_by(_, K, L1, L2, Loc, _, T).
 % Neither: the vehicles that bound it are in place but leave no free space there
 % (they touch, or the space lies past the end of the lane) in that view.
