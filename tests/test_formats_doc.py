@@ -131,3 +131,27 @@ def test_the_documented_ranges_are_the_code_s():
     text = DOC.read_text(encoding="utf-8")
     for name, limit in LIMITS.items():
         assert limit.text() in text, f"docs/FORMATS.md does not give the range of {name}: {limit.text()}"
+
+
+def test_the_stale_example_is_a_real_first_late_frame_and_later_ones_repeat_the_last(handmade_records):
+    """The documented late frame is what situ writes for a first frame that misses its budget
+    (nothing to repeat yet: no score keys); a later late frame repeats the last assessment."""
+    stale = [b for b in examples("assessment") if b.get("stale")]
+    assert len(stale) == 1
+    late = Assessor(source="handmade", config=Config(budget_ms=0.000001))
+    late.feed(handmade_records[0])                       # the road line
+    assert late.feed(handmade_records[1]).to_dict() == stale[0]
+    assessor = Assessor(source="handmade")
+    assessor.feed(handmade_records[0])
+    computed = assessor.feed(handmade_records[1]).to_dict()
+    assessor.config = Config(budget_ms=0.000001)
+    for record in handmade_records[2:4]:
+        repeated = assessor.feed(record).to_dict()
+        assert repeated.pop("stale") is True and repeated.pop("late") is True
+        assert (repeated.pop("frame"), repeated.pop("t")) == (record_index(handmade_records, record), record["t"])
+        assert repeated == {k: v for k, v in computed.items() if k not in ("frame", "t")}
+
+
+def record_index(records: list[dict], record: dict) -> int:
+    """The frame number of a record (the road line does not count)."""
+    return [r for r in records if "road" not in r].index(record)

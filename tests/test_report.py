@@ -174,3 +174,52 @@ def test_report_renders_in_headless_chromium(one_drive, tmp_path):
                           capture_output=True, text=True, timeout=120)
     title = re.search(r"<title>(.*?)</title>", done.stdout, re.S)
     assert title and title.group(1).split(",") == ["ok"] * 4, done.stdout[:300]
+
+
+def test_the_road_view_takes_in_the_attention_target_and_every_relevant_vehicle(handmade_assessments,
+                                                                                handmade_records, tmp_path):
+    """At the take-over of the hand-made drive (t 3.5 s) the driver should look at v4, 76.5 m behind
+    the ego car: the relevance reaches 100 m behind (relevance_behind_cm), so the road view must
+    reach that far too, not stop at the default 70 m (the title said "attention: v4", no v4 drawn)."""
+    import json
+
+    path = tmp_path / "handmade.jsonl"
+    path.write_text("".join(json.dumps(a) + "\n" for a in handmade_assessments), encoding="utf-8")
+    drive = report.load_drive(path, handmade_records)
+    frames = dict(report.key_frames(drive["assessments"], drive["rows"][0]))
+    a = frames["take-over"]
+    assert float(a["t"]) == pytest.approx(3.5) and a["awareness"]["attention_target"] == "v4"
+    world = {p["id"]: p for p in a["world"]["positions"]}
+    assert world["v4"]["x"] - world["ego"]["x"] < -70.0             # outside the default window
+    # the figure shows v4's box, its name and the yellow ring inside the axes
+    fig = report.birdseye_figure(drive["assessments"], drive["rows"][0], "test", handmade_records,
+                                 [("take-over", a)])
+    ax = fig.axes[0]
+    lo, hi = ax.get_xlim()
+    for vid in set(a["awareness"]["relevant"]) | {"v4"}:
+        p = world[vid]
+        assert lo <= p["x"] - p["length"] / 2 and p["x"] + p["length"] / 2 <= hi, vid
+    assert any(t.get_text() == "v4" and lo <= t.get_position()[0] <= hi for t in ax.texts)
+    rings = [p for p in ax.patches if p.get_edgecolor()[:3] == pytest.approx((1.0, 0.85, 0.0))]
+    assert rings and all(lo <= r.get_x() and r.get_x() + r.get_width() <= hi for r in rings)
+    assert hi - lo < 300             # still a road view, not the whole drive
+    # the window is road_window's: the default stretch, widened for the target and the relevant
+    assert (lo, hi) == pytest.approx(report.road_window(a))
+    x0, x1 = report.road_window(a)
+    assert x0 < world["ego"]["x"] - report.VIEW_BEHIND_M and x1 >= world["ego"]["x"] + report.VIEW_AHEAD_M
+
+
+def test_report_refuses_a_missing_output_directory(one_drive, tmp_path):
+    """As situ run --out and situ facts --out: no directory is created for the report."""
+    import subprocess
+    import sys
+
+    out = tmp_path / "nonexist" / "r.html"
+    done = subprocess.run([sys.executable, "-m", "situ.cli", "report", str(one_drive), "--out", str(out)],
+                          capture_output=True, text=True)
+    assert done.returncode == 2
+    assert done.stderr.strip() == f"situ report: cannot write {out}: no such directory {out.parent}"
+    assert not out.parent.exists()
+    with pytest.raises(ValueError, match="no such directory"):
+        report.write_report(one_drive, out)
+    assert not out.parent.exists()

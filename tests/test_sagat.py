@@ -286,9 +286,9 @@ def test_command_errors_name_the_problem(tmp_path, capsys):
     assert main(["sagat", "fit", str(drive), "--answers", str(good), "--grid", "retentio_ms=1,2"]) == 2
     assert "--grid retentio_ms: the knowledge base has no #const retentio_ms; did you mean retention_ms?" \
         in capsys.readouterr().err
-    with pytest.raises(SystemExit, match="expected NAME=INTEGER"):      # as situ run and situ batch
-        main(["sagat", "score", str(drive), "--answers", str(good), "--out", str(tmp_path / "s.csv"),
-              "-c", "retention_ms=x"])
+    assert main(["sagat", "score", str(drive), "--answers", str(good), "--out", str(tmp_path / "s.csv"),
+                 "-c", "retention_ms=x"]) == 2                          # as situ run and situ batch
+    assert "situ sagat score: -c retention_ms=x: expected NAME=INTEGER" in capsys.readouterr().err
 
 
 def test_situ_report_shows_the_sagat_section(study, scored, tmp_path):
@@ -302,3 +302,29 @@ def test_situ_report_shows_the_sagat_section(study, scored, tmp_path):
     text = html.read_text(encoding="utf-8")
     assert "<h2>SAGAT freeze probes</h2>" in text and "sagat_score" in text
     assert main(["report", str(out), "--out", str(html), "--sagat", str(tmp_path / "none.csv")]) == 2
+
+
+def test_fit_warns_about_answers_that_match_no_query_as_score_does(tmp_path, capsys):
+    drive = write_drive(tmp_path / "d.jsonl", takeover_drive(seed=0, duration=1.0, rate=2.0))
+    answers = tmp_path / "answers.csv"
+    answers.write_text("participant,drive,t,query,answer\n"
+                       "p,d,0.5,no_such_query(v1),yes\n"
+                       "p,elsewhere,0.5,where(v1),unknown\n", encoding="utf-8")
+    assert main(["sagat", "fit", str(drive), "--answers", str(answers), "--grid", "retention_ms=4000,8000",
+                 "--workers", "1", "--no-progress"]) == 0
+    err = capsys.readouterr().err
+    assert "situ sagat fit: the answers name drives that are no recording: elsewhere" in err
+    assert "situ sagat fit: 2 answers match no query of the assessment at any grid point" in err   # as score counts
+    assert "no_such_query(v1)" in err
+
+
+def test_answers_matched_at_some_grid_points_only_are_told_apart():
+    def result(queries):
+        return {"drive": "d", "freezes": [{"at": 0.5, "scores": {}, "sagat": [
+            {"query": q, "level": 1, "truth": "yes", "predicted": "yes"} for q in queries]}]}
+
+    answers = [{"participant": "p", "drive": "d", "t": 0.5, "query": q, "answer": "yes"}
+               for q in ("a", "b", "c")]
+    found = {(0, "d"): result(["a", "b"]), (1, "d"): result(["a"])}
+    never, partly = sagat.unmatched_at_points(answers, found, ["d"], 2)
+    assert [a["query"] for a in never] == ["c"] and [a["query"] for a in partly] == ["b"]

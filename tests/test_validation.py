@@ -51,7 +51,7 @@ def test_bad_fields(frame, mutate, field):
 
 
 def test_keys_the_format_does_not_name_are_ignored_and_reported(frame, handmade_records):
-    """CONTRACT: more keys may be added. An unknown key changes nothing and is reported, with the
+    """docs/FORMATS.md: more keys may be added. An unknown key changes nothing and is reported, with the
     field it may be a misspelling of; an Assessor reports each field once, not every frame."""
     plain = parse_frame(copy.deepcopy(frame), source="test.jsonl", index=7, on_unknown=None)
     frame["extra"] = 1

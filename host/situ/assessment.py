@@ -1,4 +1,5 @@
-"""The assessment of one frame (CONTRACT.md output) as typed objects, drained from a model."""
+"""The assessment of one frame (docs/FORMATS.md, "Output: an assessment per frame") as typed objects,
+drained from a model."""
 
 from __future__ import annotations
 
@@ -23,7 +24,8 @@ FALSE = clingo.Function("false")
 
 
 def text(symbol: clingo.Symbol) -> str:
-    """A term as the contract writes it: strings bare, e.g. gap(v1,v3), change_lane(-2,-1,gap(v1,v3))."""
+    """A term as the output format (docs/FORMATS.md) writes it: strings bare, e.g. gap(v1,v3),
+    change_lane(-2,-1,gap(v1,v3))."""
     cached = _TEXTS.get(symbol)
     if cached is None:
         if len(_TEXTS) > 50_000:
@@ -219,7 +221,8 @@ def _location(loc: clingo.Symbol) -> dict:
 
 
 def element_text(element: clingo.Symbol) -> str:
-    """A divergence element as the contract writes it: a vehicle id, gap(v1,v3), change_lane(-2,-1,gap(v1,v3))."""
+    """A divergence element as the output format (docs/FORMATS.md) writes it: a vehicle id, gap(v1,v3),
+    change_lane(-2,-1,gap(v1,v3))."""
     return text(element)
 
 

@@ -95,8 +95,23 @@ def discover_inputs(inputs: Iterable[str | os.PathLike]) -> list[Path]:
             )
             found.extend(inner)
         else:
-            found.append(p)  # missing files become error rows, not a crash
+            found.append(p)  # a missing file: input_problem says so (run_batch refuses it)
     return found
+
+
+def input_problem(inputs: Iterable[str | os.PathLike]) -> str | None:
+    """Why the inputs cannot be assessed, said before any cluster starts: an input that does not
+    exist, or a file of assessments (docs/FORMATS.md: each command wants one kind of file); None
+    when they can (a recording that turns out broken is its drive's error row)."""
+    from situ.sources import ASSESSMENTS, assessments_not_recording, file_kind
+
+    for item in inputs:
+        if not Path(item).exists():
+            return f"{item}: no such file or directory"
+    for p in discover_inputs(inputs):
+        if file_kind(p) == ASSESSMENTS:
+            return assessments_not_recording("situ", p).removeprefix("situ: ")
+    return None
 
 
 def drive_name(path: Path) -> str:
@@ -379,9 +394,12 @@ def parse_sweep(items: Iterable[str]) -> dict[str, list[int]]:
     for name, vals in sweep.items():
         if len(set(vals)) != len(vals):
             raise ValueError(f"--sweep {name}={','.join(map(str, vals))}: a value is repeated")
-    from situ.kb import check_consts
+    from situ.kb import UnknownConstant, check_consts
 
-    check_consts({name: vals[0] for name, vals in sweep.items()})
+    try:
+        check_consts({name: vals[0] for name, vals in sweep.items()})
+    except UnknownConstant as err:      # named as given: --sweep NAME=..., not -c
+        raise UnknownConstant(str(err).replace("-c ", "--sweep ", 1)) from None
     return sweep
 
 
@@ -522,6 +540,10 @@ def _warm_up(path: str | None = None, config: Any = None) -> int:
 # --------------------------------------------------------------------------- the study (client side)
 
 
+class SchedulerUnreachable(ValueError):
+    """--scheduler ADDRESS: no Dask scheduler answers there."""
+
+
 @contextlib.contextmanager
 def dask_client(workers: int | None = None, scheduler: str | None = None):
     """A dask.distributed Client: to ADDRESS, or on a LocalCluster of `workers` single-threaded
@@ -531,7 +553,11 @@ def dask_client(workers: int | None = None, scheduler: str | None = None):
     from distributed import Client, LocalCluster
 
     if scheduler:
-        with Client(scheduler) as client:
+        try:
+            client = Client(scheduler)
+        except (OSError, ValueError) as err:   # a timeout (an OSError), an address that is none
+            raise SchedulerUnreachable(f"cannot reach the scheduler at {scheduler} ({err})") from None
+        with client:
             yield client
         return
     n = workers or os.cpu_count() or 1
@@ -604,14 +630,18 @@ def run_batch(
     """Assess every recording (under every setting of `sweep`, see parse_sweep), write
     DIR/drives/*.jsonl (DIR/drives/<setting>/*.jsonl), DIR/summary.{parquet,csv} and
     DIR/batch.json (run metadata and timings); return the summary DataFrame."""
+    inputs = list(inputs)
+    problem = input_problem(inputs)
+    if problem:                   # before a cluster starts or anything is written
+        raise ValueError(problem)
     paths = [p.absolute() for p in discover_inputs(inputs)]
     if not paths:
         raise ValueError("no recordings found in the inputs")
     names = drive_names(paths)
     out = Path(out_dir).absolute()
-    out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
     with dask_client(workers, scheduler) as client:
+        out.mkdir(parents=True, exist_ok=True)   # once the scheduler answers
         n_workers = len(client.scheduler_info(n_workers=-1).get("workers", {}))
         results = run_on_client(
             client, paths, names, out, config=config, progress=progress,
@@ -657,6 +687,10 @@ def bench_scaling(
     {"runs": [best run per worker count], "speedup": float}."""
     import tempfile
 
+    inputs = list(inputs)
+    problem = input_problem(inputs)
+    if problem:
+        raise ValueError(problem)
     paths = [p.absolute() for p in discover_inputs(inputs)]
     if not paths:
         raise ValueError("no recordings found in the inputs")

@@ -1,9 +1,9 @@
 """Map coordinates: project positions on an OpenDRIVE map or a SUMO network onto the ego car's route.
 
-A recording whose road line names a map (``{"road": {"map": "maps/x.xodr"}}``, CONTRACT.md "Input in
-map coordinates") gives positions, headings and velocities in the map's Cartesian frame. This module
-turns them into the road-aligned records the KB already understands (DESIGN.md §7: maps are a host
-concern at the source boundary):
+A recording whose road line names a map (``{"road": {"map": "maps/x.xodr"}}``, docs/FORMATS.md
+"Input in map coordinates") gives positions, headings and velocities in the map's Cartesian frame.
+This module turns them into the road-aligned records the KB already understands (maps are a host
+concern at the source boundary; the KB never sees map coordinates):
 
 - `network_file`: an OpenDRIVE map is converted to a SUMO network by the netconvert of the
   eclipse-sumo wheel, cached under ``~/.cache/situ`` (``$SITU_CACHE_DIR``) by a hash of the map, the

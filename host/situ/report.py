@@ -219,6 +219,39 @@ def _frame_at(assessments: list[dict], t: float) -> dict:
     return min(assessments, key=lambda a: abs(float(a.get("t", 0.0)) - t))
 
 
+# The bird's-eye view shows at least this much road behind and ahead of the ego car (m); it widens
+# to take in the attention target and every relevant vehicle (the KB's relevance reaches
+# relevance_behind_cm behind and relevance_ahead_cm ahead, tunable with -c, so it is read from
+# the frame's own `relevant`, not assumed).
+VIEW_BEHIND_M, VIEW_AHEAD_M = 70.0, 130.0
+VIEW_MARGIN_M = 15.0   # room for the ring and, at the left edge, the lane labels
+
+
+def road_window(a: dict, ego: dict | None = None) -> tuple[float, float]:
+    """The stretch of road (x0, x1, stations in m) the bird's-eye view of assessment `a` shows:
+    from VIEW_BEHIND_M behind the ego car to VIEW_AHEAD_M ahead, widened so that the attention
+    target (a vehicle, or both ends of a gap) and every vehicle of `awareness.relevant` are drawn
+    whole, at their sensed and at their believed positions, with a margin."""
+    world, driver = a.get("world") or {}, a.get("driver") or {}
+    wpos, dpos = sv.positions(world), sv.positions(driver)
+    if ego is None:
+        ego = sv.ego_position(a)
+    xs = [p["x"] for p in list(wpos.values()) + list(dpos.values()) if p.get("x") is not None]
+    cx = ego["x"] if ego and ego.get("x") is not None else (sum(xs) / len(xs) if xs else 0.0)
+    x0, x1 = cx - VIEW_BEHIND_M, cx + VIEW_AHEAD_M
+    aw = a.get("awareness") or {}
+    wanted = set(aw.get("relevant") or [])
+    kind, parts = sv.parse_element(aw.get("attention_target"))
+    if kind in ("vehicle", "gap"):
+        wanted.update(parts)
+    for vid in sorted(wanted):
+        for p in (wpos.get(vid), dpos.get(vid)):
+            if p and p.get("x") is not None:
+                half = (p.get("length") or 4.6) / 2 + VIEW_MARGIN_M
+                x0, x1 = min(x0, p["x"] - half), max(x1, p["x"] + half)
+    return x0, x1
+
+
 def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_by_t: dict | None = None,
                    lane_ends: dict[int, float] | None = None) -> None:
     from matplotlib.patches import Rectangle
@@ -231,9 +264,7 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
     status = sv.vehicle_status(a)
     target = (a.get("awareness") or {}).get("attention_target")
     kind, parts = sv.parse_element(target)
-    xs = [p["x"] for p in list(wpos.values()) + list(dpos.values()) if p.get("x") is not None]
-    cx = ego["x"] if ego else (sum(xs) / len(xs) if xs else 0.0)
-    x0, x1 = cx - 70.0, cx + 130.0
+    x0, x1 = road_window(a, ego)
     # the road: one strip per lane
     w = sv.LANE_WIDTH
     for lane, y in centres.items():
@@ -717,9 +748,27 @@ def build_report(results: str | os.PathLike, *, records: list[dict] | None = Non
     return "\n".join(out) + "\n"
 
 
+def output_problem(out: str | os.PathLike) -> str | None:
+    """Why the report cannot be written to `out` (its directory is missing, or it is a
+    directory), or None. Like `situ run --out`, situ report creates no directory."""
+    out = Path(out)
+    if out.is_dir():
+        return f"cannot write {out}: it is a directory"
+    if not out.parent.is_dir():
+        return f"cannot write {out}: no such directory {out.parent}"
+    return None
+
+
 def write_report(results: str | os.PathLike, out: str | os.PathLike, **kwargs) -> Path:
+    """Build the report and write it to `out`; a ValueError when `out` cannot be written (its
+    directory must exist, see output_problem), before the report is built."""
+    problem = output_problem(out)
+    if problem:
+        raise ValueError(problem)
     text = build_report(results, **kwargs)
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(text, encoding="utf-8")
+    try:
+        out.write_text(text, encoding="utf-8")
+    except OSError as err:
+        raise ValueError(f"cannot write {out}: {err.strerror}") from None
     return out

@@ -16,7 +16,7 @@ message, an array, a header):
     raw = ts.serialize_ros1(msg, SCENE)
     record == scene_to_record(ts.deserialize_ros1(raw, SCENE))
 
-Records are the CONTRACT.md dicts (docs/INTERFACES.md). Field names follow the contract except
+Records are the dicts of docs/FORMATS.md (docs/INTERFACES.md). Field names follow the format except
 where ROS forbids them: ``ID`` → ``id`` (ROS 2 field names are lower case), ``long`` → ``longitudinal``
 (a C++ keyword), ``from``/``to`` → ``from_lane``/``to_lane`` (``from`` is a Python keyword). JSON
 ``null`` travels as ``""`` (strings), ``0`` (a relation's order, which is otherwise >= 1) or NaN
@@ -58,10 +58,10 @@ ROAD = f"{PACKAGE}/msg/Road"
 ASSESSMENT = f"{PACKAGE}/msg/Assessment"
 STRING = "std_msgs/msg/String"
 
-#: The frame_id written into headers: the road-aligned frame of CONTRACT.md.
+#: The frame_id written into headers: the road-aligned frame of docs/FORMATS.md.
 FRAME_ID = "road"
 
-#: Default for ego.dimension when a frame has none (CONTRACT.md).
+#: Default for ego.dimension when a frame has none (docs/FORMATS.md).
 DEFAULT_EGO_DIMENSION = (4.8, 1.9, 1.5)
 
 
@@ -314,7 +314,7 @@ def _none_if_nan(x: float) -> float | None:
 
 
 def record_to_scene(record: Mapping, flavour, stamp_ns: int | None = None, frame_id: str = FRAME_ID):
-    """A frame record (CONTRACT.md) as a ``situ_msgs/Scene``; ``stamp_ns`` defaults to ``t``."""
+    """A frame record (docs/FORMATS.md) as a ``situ_msgs/Scene``; ``stamp_ns`` defaults to ``t``."""
     t = _float(_get(record, "t", ""), "t")
     ego = _get(record, "ego", "")
     auto = _get(record, "automation", "")
@@ -391,7 +391,7 @@ def record_to_scene(record: Mapping, flavour, stamp_ns: int | None = None, frame
 
 
 def scene_to_record(msg) -> dict:
-    """A ``situ_msgs/Scene`` (either flavour) as a frame record, keys in CONTRACT.md order.
+    """A ``situ_msgs/Scene`` (either flavour) as a frame record, keys in the order of docs/FORMATS.md.
 
     The values are converted, not validated: the pipeline's frame parser judges them.
     """
@@ -628,7 +628,7 @@ def _scores_of(aw: Mapping) -> dict[str, float]:
 
 
 def assessment_to_msg(assessment: Mapping, flavour, stamp_ns: int | None = None, frame_id: str = FRAME_ID):
-    """An assessment (``Assessment.to_dict()``, CONTRACT.md output) as a ``situ_msgs/Assessment``.
+    """An assessment (``Assessment.to_dict()``, docs/FORMATS.md output) as a ``situ_msgs/Assessment``.
 
     ``stamp_ns`` (the header stamp) defaults to the assessment's ``t``; the live node passes the
     stamp of the Scene message it assessed.
@@ -776,7 +776,7 @@ def _scores_to_dict(aw) -> dict[str, float | None]:
 
 
 def msg_to_assessment(msg) -> dict:
-    """A ``situ_msgs/Assessment`` (either flavour) as the assessment dict (CONTRACT.md keys)."""
+    """A ``situ_msgs/Assessment`` (either flavour) as the assessment dict (the keys of docs/FORMATS.md)."""
     aw = msg.awareness
     scores = _scores_to_dict(aw)
     out = {

@@ -257,8 +257,12 @@ def run_freezes(paths: list[Path], names: list[str], grid: list[dict[str, int]],
 def recordings(inputs: Iterable[str | os.PathLike]) -> tuple[list[Path], list[str]]:
     """The recordings (a directory stands for the recordings in it) and their drive names, as
     situ batch names them."""
-    from .batch import discover_inputs, drive_names
+    from .batch import discover_inputs, drive_names, input_problem
 
+    inputs = list(inputs)
+    problem = input_problem(inputs)   # a missing input, a file of assessments: before any work
+    if problem:
+        raise SagatError(problem)
     paths = [p.absolute() for p in discover_inputs(inputs)]
     if not paths:
         raise SagatError("no recordings found in the inputs")
@@ -595,8 +599,27 @@ def fit(inputs: Iterable[str | os.PathLike], answers_path: str | os.PathLike, gr
     found = run_freezes(paths, names, points, answer_times(answers), defaults=False, workers=workers,
                         scheduler=scheduler, progress=progress)
     rows = fit_rows(grid, points, answers, found, names)
+    unmatched, partly = unmatched_at_points(answers, found, names, len(points))
     if out:
         write_csv(out, rows, ["participant", *grid, "n", *FIT_METRICS, "best"])
     best = {r["participant"]: r for r in rows if r["best"]}
     errors = {f"{name}@{k}": r["error"] for (k, name), r in found.items() if r["error"]}
-    return {"rows": rows, "best": best, "points": points, "errors": errors, "unknown_drives": unknown_drives}
+    return {"rows": rows, "best": best, "points": points, "errors": errors, "unknown_drives": unknown_drives,
+            "unmatched": unmatched, "unmatched_somewhere": partly}
+
+
+def unmatched_at_points(answers: list[dict], found: dict[tuple[int, str], dict], names: list[str],
+                        n_points: int) -> tuple[list[dict], list[dict]]:
+    """The answers that match no query of the assessment at any grid point (as score reports
+    them), and those that match at some points only (the queries asked depend on the constants,
+    e.g. where(X) on X being relevant), in the answers' order."""
+    def key(a: dict) -> tuple:
+        return a["participant"], a["drive"], a["t"], a["query"]
+
+    missed = Counter()
+    for k in range(n_points):
+        _, unmatched = join(answers, [found[(k, name)] for name in names])
+        missed.update({key(a) for a in unmatched})
+    never = [a for a in answers if missed[key(a)] == n_points]
+    partly = [a for a in answers if 0 < missed[key(a)] < n_points]
+    return never, partly

@@ -55,6 +55,10 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as err:
         print(f"situ batch: {err}", file=sys.stderr)
         return 2
+    problem = batch.input_problem(args.inputs)
+    if problem:                   # before a cluster starts: a missing input, a file of assessments
+        print(f"situ batch: {problem}", file=sys.stderr)
+        return 2
     try:
         sweep = batch.parse_sweep(args.sweep) if args.sweep else None
     except ValueError as err:
@@ -79,7 +83,11 @@ def run(args: argparse.Namespace) -> int:
         return 2
     if args.bench:
         counts = tuple(int(x) for x in args.bench_workers.split(",") if x.strip())
-        result = batch.bench_scaling(args.inputs, workers=counts, repeat=args.bench_repeat, config=config)
+        try:
+            result = batch.bench_scaling(args.inputs, workers=counts, repeat=args.bench_repeat, config=config)
+        except ValueError as err:
+            print(f"situ batch: {err}", file=sys.stderr)
+            return 2
         return 0 if all(r["failed"] == 0 for r in result["runs"]) else 1
     if not args.out:
         print("situ batch: --out DIR is required", file=sys.stderr)

@@ -103,8 +103,12 @@ def run(args) -> int:
     from ..messages import MessageError
     from ..pipeline import Assessor
     from ..sources import read_records
-    from .run import parse_consts
+    from .run import parse_consts, recording_problem
 
+    problem = recording_problem("situ explain", args.recording)
+    if problem:                   # missing, a directory, a file of assessments: as situ run says it
+        print(problem, file=sys.stderr)
+        return 2
     try:
         config = Config(consts=parse_consts(args.const), language=args.lang)
         assessor = Assessor(config=config, source=args.recording)

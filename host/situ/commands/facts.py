@@ -3,7 +3,9 @@
 For inspecting the KB with the clingo command line:
     situ facts fixtures/default.jsonl --frame 42 > /tmp/f42.lp
     python -m clingodl kb/main.lp /tmp/f42.lp
-The frames before N are assessed first, so the carried state is included.
+The frames before N are assessed first, so the carried state is included. That state depends on
+the KB constants: `situ facts -c NAME=VALUE` computes it with the same overrides as
+`situ run -c NAME=VALUE` (and the file's second line says to give clingo the same -c).
 """
 
 from __future__ import annotations
@@ -16,6 +18,9 @@ def register(sub) -> None:
     p.add_argument("recording")
     p.add_argument("--frame", type=int, required=True, help="frame number (0-based, as in the output)")
     p.add_argument("--out", help="write to this file instead of standard output")
+    p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
+                   help="override a KB #const for the frames before N too, as situ run -c does (the carried "
+                        "state depends on it); give clingo the same -c (repeatable)")
     p.set_defaults(func=run)
 
 
@@ -25,20 +30,25 @@ def run(args) -> int:
     from ..pipeline import Assessor
     from ..sources import read_records
     from ..sources.bags import BagError
-    from .run import kb_problem, recording_problem
+    from .run import kb_problem, parse_consts, recording_problem
 
+    try:
+        config = Config(consts=parse_consts(args.const))
+    except ValueError as err:     # not NAME=INTEGER, or no #const of the KB (with the close names)
+        print(f"situ facts: {err}", file=sys.stderr)
+        return 2
     problem = recording_problem("situ facts", args.recording, (args.out,))
     if problem:
         print(problem, file=sys.stderr)
         return 2
-    messages = kb_problem(Config())
+    messages = kb_problem(config)
     if messages:                  # clingo's own words, first and alone
         print("\n".join(messages), file=sys.stderr)
         return 2
     if args.frame < 0:
         print(f"situ facts: --frame {args.frame}: frames are numbered from 0", file=sys.stderr)
         return 2
-    assessor = Assessor(source=args.recording)
+    assessor = Assessor(config=config, source=args.recording)
     try:
         for record in read_records(args.recording):
             result = assessor.feed(record)
@@ -54,7 +64,11 @@ def run(args) -> int:
     except (OSError, BagError) as err:
         print(f"situ facts: {err}", file=sys.stderr)
         return 2
-    text = f"% facts of frame {args.frame} of {args.recording} (situ facts)\n" + "".join(f"{s}.\n" for s in assessor.facts)
+    header = f"% facts of frame {args.frame} of {args.recording} (situ facts)\n"
+    if config.consts:             # the carried state was computed with these: clingo needs them too
+        header += (f"% computed with {' '.join(config.clingo_args())}: solve with "
+                   f"python -m clingodl kb/main.lp FILE {' '.join(config.clingo_args())}\n")
+    text = header + "".join(f"{s}.\n" for s in assessor.facts)
     if args.out:
         try:
             with open(args.out, "w", encoding="utf-8") as f:

@@ -62,6 +62,11 @@ def run(args: argparse.Namespace) -> int:
         return 2
     from situ import report
 
+    problem = report.output_problem(args.out)
+    if problem:                   # as situ run --out: no directory is created
+        print(f"situ report: {problem}", file=sys.stderr)
+        return 2
+
     records = None
     if args.input:
         from situ.frame import FrameError

@@ -15,7 +15,8 @@ def register(sub) -> None:
                                       "a ROS 2 bag directory or .mcap")
     p.add_argument("--out", help="write the assessments (for `situ report FILE`) to this file instead of standard output")
     p.add_argument("--skip-bad", action="store_true", help="skip bad frames (counted on stderr) instead of stopping")
-    p.add_argument("--budget-ms", type=float, help="per-frame time budget; a late frame carries the previous assessment, marked stale")
+    p.add_argument("--budget-ms", type=positive_ms, metavar="MS",
+                   help="per-frame time budget (> 0); a late frame carries the previous assessment, marked stale")
     p.add_argument("--lang", default="en", metavar="LANG",
                    help="language of the divergences' messages (kb/messages/LANG.ini: en, de; default en)")
     p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
@@ -34,16 +35,37 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
-def parse_consts(items: list[str]) -> dict[str, int]:
+def positive_ms(text: str) -> float:
+    """An argparse type: a time budget in milliseconds, > 0 (0 or less would make every frame late)."""
+    import argparse
+    import math
+
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of milliseconds") from None
+    if math.isinf(value) and value > 0:
+        raise argparse.ArgumentTypeError(f"{text}: must be a finite number of milliseconds "
+                                         f"(leave --budget-ms out for no deadline)")
+    if not value > 0:
+        raise argparse.ArgumentTypeError(
+            f"{text}: must be more than 0 ms (with no time for a solve every frame would be late and empty)")
+    return value
+
+
+def parse_consts(items: list[str], option: str = "-c") -> dict[str, int]:
+    """`-c NAME=VALUE` items -> {NAME: VALUE}; a malformed one is a ValueError naming `option`
+    (each command reports it and exits with status 2). The names are checked by Config."""
     consts = {}
     for item in items:
         name, sep, value = item.partition("=")
         try:
-            consts[name.strip()] = int(value)
+            number = int(value)
         except ValueError:
-            raise SystemExit(f"situ: -c {item}: expected NAME=INTEGER") from None
-        if not sep:
-            raise SystemExit(f"situ: -c {item}: expected NAME=INTEGER")
+            number = None
+        if not sep or not name.strip() or number is None:
+            raise ValueError(f"{option} {item}: expected NAME=INTEGER")
+        consts[name.strip()] = number
     return consts
 
 

@@ -80,6 +80,22 @@ def _report_errors(errors: dict, command: str) -> None:
         print(f"situ sagat {command}: {drive}: {error}", file=sys.stderr)
 
 
+def _report_answer_problems(result: dict, command: str) -> None:
+    """The answers left out (score and fit say it the same way): drives that are no recording,
+    answers that match no query of the assessment (for fit: at any grid point, or at some)."""
+    if result["unknown_drives"]:
+        print(f"situ sagat {command}: the answers name drives that are no recording: "
+              f"{', '.join(result['unknown_drives'])}", file=sys.stderr)
+    where = " at any grid point" if command == "fit" else ""
+    if result["unmatched"]:
+        print(f"situ sagat {command}: {len(result['unmatched'])} answers match no query of the assessment"
+              f"{where} (e.g. {result['unmatched'][0]})", file=sys.stderr)
+    partly = result.get("unmatched_somewhere") or []
+    if partly:
+        print(f"situ sagat {command}: {len(partly)} answers match a query at some grid points only "
+              f"(counted where they match; e.g. {partly[0]})", file=sys.stderr)
+
+
 def _fmt(x) -> str:
     return "-" if x is None else f"{x:.3f}"
 
@@ -124,12 +140,7 @@ def run_score(args) -> int:
         print(f"situ sagat score: {err}", file=sys.stderr)
         return 2
     _report_errors(result["errors"], "score")
-    if result["unknown_drives"]:
-        print(f"situ sagat score: the answers name drives that are no recording: "
-              f"{', '.join(result['unknown_drives'])}", file=sys.stderr)
-    if result["unmatched"]:
-        print(f"situ sagat score: {len(result['unmatched'])} answers match no query of the assessment "
-              f"(e.g. {result['unmatched'][0]})", file=sys.stderr)
+    _report_answer_problems(result, "score")
     for row in result["rows"]:
         if row["level"] == sagat.ALL:
             print(f"{row['participant']}: n {row['n']}, SAGAT score {_fmt(row['sagat_score'])}, agreement "
@@ -151,6 +162,7 @@ def run_fit(args) -> int:
         print(f"situ sagat fit: {err}", file=sys.stderr)
         return 2
     _report_errors(result["errors"], "fit")
+    _report_answer_problems(result, "fit")
     for participant, row in result["best"].items():
         values = " ".join(f"{n}={row[n]}" for n in grid)
         print(f"{participant}: {values} (agreement {_fmt(row['agreement'])}, kappa {_fmt(row['kappa'])}, "
