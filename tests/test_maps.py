@@ -1,4 +1,4 @@
-"""Input in map coordinates (CONTRACT.md): scenes placed on the lanes of the two esmini OpenDRIVE maps
+"""Input in map coordinates (docs/FORMATS.md): scenes placed on the lanes of the two esmini OpenDRIVE maps
 (fixtures/maps/) by sampling the lane shapes with sumolib give the stations, lanes, relations and
 gaps of the same scenes written in road coordinates; stations continue through a merge junction;
 a lane that stops while the route goes on is a lane end; what is left out is reported; a drive

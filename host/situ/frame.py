@@ -4,12 +4,12 @@ A source yields records (dicts shaped like the JSON lines of docs/FORMATS.md);
 `parse_road` and `parse_frame` turn them into typed, checked objects. Every
 problem raises FrameError naming the source, the frame and the field.
 
-A key the format does not name is not an error (CONTRACT: more keys may be added): it is ignored,
+A key the format does not name is not an error (docs/FORMATS.md: more keys may be added): it is ignored,
 and `on_unknown` receives an UnknownField for it (by default a line on standard error, so that a
 misspelt optional field does not go unnoticed; an Assessor says so once per field).
 
 Every number must also lie in the range of LIMITS: the knowledge base computes
-in 32-bit integers of cm, cm/s, cm/s² and ms (DESIGN.md §3.7), and a value
+in 32-bit integers of cm, cm/s, cm/s² and ms (docs/KB.md: integers only inside the KB), and a value
 outside these ranges would overflow there (or in the host's conversion to clingo
 symbols) instead of being reported as bad input.
 """

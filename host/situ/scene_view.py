@@ -1,4 +1,4 @@
-"""Reading one assessment dict (CONTRACT.md, plus `positions`, `fixated` and the KB's
+"""Reading one assessment dict (docs/FORMATS.md, plus `positions`, `fixated` and the KB's
 `vehicle_status`) for pictures.
 
 Shared by the HTML report and the MCAP sink, so both colour a vehicle the same way. The status of

@@ -1,4 +1,4 @@
-"""The one place where SI floats become the KB's integers (DESIGN.md §3.7) and back."""
+"""The one place where SI floats become the KB's integers (docs/KB.md: integers only inside the KB) and back."""
 
 from __future__ import annotations
 

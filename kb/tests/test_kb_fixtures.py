@@ -45,7 +45,7 @@ def test_every_rule_file_has_fixtures():
 
 
 def test_no_rule_or_fixture_file_name_is_used_twice():
-    # DESIGN: #include resolves the working directory first, so a name used twice under kb/ can
+    # #include resolves the working directory first, so a name used twice under kb/ can
     # make `clingo` run from one folder read another file than the one meant
     names: dict[str, list[str]] = {}
     for path in sorted(kb_dir().rglob("*.lp")):

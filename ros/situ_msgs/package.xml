@@ -7,7 +7,7 @@
     Messages of situ, the situation-awareness assessment of a driver in take-over situations:
     the scene data (Table 1 of "Assessing Drivers' Situation Awareness in Semi-Autonomous
     Vehicles", ICLP 2023) and the per-frame assessment (L1 perception, L2 interpretation,
-    L3 projection, priority-sorted divergences). Field names follow situ's CONTRACT.md.
+    L3 projection, priority-sorted divergences). Field names follow situ's docs/FORMATS.md.
     Builds with catkin (ROS 1) and with ament/rosidl (ROS 2).
   </description>
   <maintainer email="situ@example.invalid">situ developers</maintainer>

@@ -206,5 +206,5 @@ class RoadLayout:
         return lane
 
     def road_record(self) -> dict:
-        """The optional first line of a scenario (CONTRACT.md)."""
+        """The optional first line of a scenario (docs/FORMATS.md)."""
         return {"road": {"lanes": list(self.lanes), "lane_ends": [dict(e) for e in self.lane_ends]}}

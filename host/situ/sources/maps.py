@@ -1,4 +1,4 @@
-"""Recordings in map coordinates (CONTRACT.md "Input in map coordinates"): a JSON-lines recording
+"""Recordings in map coordinates (docs/FORMATS.md "Input in map coordinates"): a JSON-lines recording
 whose road line names a map, read as the road-aligned records the KB understands.
 
 `MapRecords` reads the recording twice: first the ego car's positions, to find its route on the map

@@ -1,4 +1,4 @@
-# The situation-awareness assessment of one frame (CONTRACT.md output object), on /situ/assessment.
+# The situation-awareness assessment of one frame (docs/FORMATS.md output object), on /situ/assessment.
 # header.stamp is copied from the Scene message it assesses.
 std_msgs/Header header
 uint32 frame

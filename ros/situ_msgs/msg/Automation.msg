@@ -1,4 +1,4 @@
-# The ego automation (Table 1 "Ego Automation"; CONTRACT.md frame key "automation").
+# The ego automation (Table 1 "Ego Automation"; docs/FORMATS.md frame key "automation").
 bool takeover_request
 float64 time_until_odd_boundary   # [s]
 int32 criticality_level

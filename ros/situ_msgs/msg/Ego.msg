@@ -1,4 +1,4 @@
-# The ego vehicle (Table 1 "Ego Vehicle" of the paper; CONTRACT.md frame key "ego").
+# The ego vehicle (Table 1 "Ego Vehicle" of the paper; docs/FORMATS.md frame key "ego").
 # Road-aligned frame: x along the road (station), y to the left, z up; SI units.
 # Field names follow the contract; `ID` is spelled `id` (ROS 2 requires lower-case field names).
 string id

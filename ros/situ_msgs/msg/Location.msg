@@ -1,4 +1,4 @@
-# Where a lane change would put the ego car (CONTRACT.md lane_changes[].location).
+# Where a lane change would put the ego car (docs/FORMATS.md lane_changes[].location).
 string kind       # gap (rear, front), behind (rear), ahead (front), empty (lane)
 string rear       # "" when absent
 string front      # "" when absent

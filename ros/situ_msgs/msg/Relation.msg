@@ -1,4 +1,4 @@
-# The spatial relation of one vehicle to the ego car (CONTRACT.md "relations").
+# The spatial relation of one vehicle to the ego car (docs/FORMATS.md "relations").
 # The contract keys `long` and `lane` are spelled `longitudinal` and `lane`
 # (`long` is a C++ keyword); JSON null is the empty string / 0.
 string id

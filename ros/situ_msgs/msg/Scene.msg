@@ -1,4 +1,4 @@
-# One frame of scene data (CONTRACT.md frame line; Table 1 of the paper), on /situ/scene.
+# One frame of scene data (docs/FORMATS.md frame line; Table 1 of the paper), on /situ/scene.
 # header.stamp is the ROS time the frame was taken; `t` is the scenario time in seconds
 # (strictly increasing) that the assessment uses.
 std_msgs/Header header

@@ -1,4 +1,4 @@
-# Another vehicle of the scene (Table 1 "Other Vehicles"; CONTRACT.md frame key "vehicles").
+# Another vehicle of the scene (Table 1 "Other Vehicles"; docs/FORMATS.md frame key "vehicles").
 # `ID` is spelled `id` (ROS 2 requires lower-case field names).
 string id
 string type
