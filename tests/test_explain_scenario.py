@@ -78,11 +78,13 @@ def test_missed_lane_change_into_a_gap_of_vehicles_not_seen(handmade):
 
 
 def test_impossible_lane_change_location_taken(handmade):
-    # once v3 is seen (1.5 s) the driver believes the space behind it free; v2 and v4 are there
+    # once v3 is seen (1.5 s) the driver believes the space behind it free; v2 and v4 are there.
+    # The one in that space is v2, directly behind v3 on -2 (503.5 m against 577.5 m, 34 m
+    # behind the ego car at 537.5 m); v4 (459 m) is behind v2
     a, d = first(handmade, "impossible_lane_change", "change_lane(-3,-2,behind(v3))")
     c = cause(d, "location_taken")
-    assert c["vehicle"] == "v4" and a["t"] == pytest.approx(1.5)
-    assert d["message"] == "Do not change to the left: v4 is there"
+    assert c["vehicle"] == "v2" and a["t"] == pytest.approx(1.5)
+    assert d["message"] == "Do not change to the left: v2 is there"
 
 
 def test_forgotten_vehicle_retention_passed():
