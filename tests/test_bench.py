@@ -95,3 +95,55 @@ def test_the_attentive_scene_fills_the_driver_view():
     assert len(out[-1].driver.entities) == len(out[-1].world.entities) == 30
     sparse = list(assess_records(scene_records(30, 8)))
     assert len(sparse[-1].driver.entities) < 30
+
+
+def _alive_in_session(sid: int) -> list[str]:
+    """The processes of session `sid` that still run (not zombies): their command lines."""
+    from pathlib import Path
+
+    alive = []
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit():
+            continue
+        try:
+            stat = (proc / "stat").read_text()
+            fields = stat[stat.rindex(")") + 2:].split()
+            if int(fields[3]) == sid and fields[0] != "Z":
+                alive.append((proc / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace"))
+        except (OSError, ValueError):
+            continue
+    return alive
+
+
+def test_an_interrupt_ends_the_vehicle_counts_process(tmp_path):
+    """Ctrl-C given to `situ bench` alone (kill -INT): the process assessing a vehicle count ends at
+    once, it is not waited for."""
+    import os
+    import signal
+    import time
+
+    with open(tmp_path / "err.txt", "wb") as err:
+        proc = subprocess.Popen([sys.executable, "-m", "situ.cli", "bench", "--vehicles", "20", "--frames", "20000",
+                                 "--no-baseline", "--no-cli"],
+                                stdout=subprocess.DEVNULL, stderr=err, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 120
+        while not any("spawn_main" in c for c in _alive_in_session(proc.pid)):
+            assert proc.poll() is None and time.monotonic() < deadline, (tmp_path / "err.txt").read_text()
+            time.sleep(0.1)
+        time.sleep(2.0)
+        os.kill(proc.pid, signal.SIGINT)
+        proc.wait(30)
+        deadline = time.monotonic() + 10
+        while (left := _alive_in_session(proc.pid)) and time.monotonic() < deadline:
+            time.sleep(0.1)
+    finally:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        proc.wait(10)
+    err = (tmp_path / "err.txt").read_text()
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err, err
+    assert left == [], left

@@ -114,3 +114,75 @@ def test_bench_e2e_command(tmp_path):
     assert "attentive driver, 20 vehicles: 30 frames in " in run.stderr
     data = json.loads(out.read_text())
     assert [r["frames"] for r in data["results"]] == [30, 30] and data["summary"] == run.stdout.strip()
+
+
+def _alive_in_session(sid: int) -> list[str]:
+    """The processes of session `sid` that still run (not zombies): their command lines."""
+    from pathlib import Path
+
+    alive = []
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit():
+            continue
+        try:
+            stat = (proc / "stat").read_text()
+            fields = stat[stat.rindex(")") + 2:].split()
+            if int(fields[3]) == sid and fields[0] != "Z":
+                alive.append((proc / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace"))
+        except (OSError, ValueError):
+            continue
+    return alive
+
+
+def _interrupt_bench(tmp_path, vehicles: str, frames: str, ready) -> tuple[int, str, list[str]]:
+    """`situ bench --e2e` in a session of its own; once ready(the session's command lines, whether
+    `situ run` has been seen) holds, Ctrl-C given to it alone (kill -INT PID): (exit status, stderr,
+    what of the session still runs 10 s later)."""
+    import os
+    import signal
+    import time
+
+    situ = [sys.executable, "-m", "situ.cli"]
+    with open(tmp_path / "err.txt", "wb") as err:
+        proc = subprocess.Popen([*situ, "bench", "--e2e", "--vehicles", vehicles, "--frames", frames],
+                                stdout=subprocess.DEVNULL, stderr=err, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 300
+        seen_run = False
+        while not ready(alive := _alive_in_session(proc.pid), seen_run):
+            seen_run = seen_run or any("situ.cli run" in c for c in alive)
+            assert proc.poll() is None and time.monotonic() < deadline, (tmp_path / "err.txt").read_text()
+            time.sleep(0.05)
+        time.sleep(1.0)
+        os.kill(proc.pid, signal.SIGINT)
+        deadline = time.monotonic() + 10       # it takes well under a second; the floor alone took 20 s
+        while (left := _alive_in_session(proc.pid)) and time.monotonic() < deadline:
+            time.sleep(0.1)
+    finally:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        proc.wait(10)
+    return proc.returncode, (tmp_path / "err.txt").read_text(), left
+
+
+def test_an_interrupt_stops_the_floors_process(tmp_path):
+    """Ctrl-C given to `situ bench --e2e` alone (kill -INT) while the floor is measured in its own
+    process: that process ends at once (a process pool waited ~20 s for it at 200 vehicles)."""
+    status, err, left = _interrupt_bench(
+        tmp_path, "200", "100",
+        lambda alive, seen_run: seen_run and not any("situ.cli run" in c for c in alive)
+        and any("spawn_main" in c for c in alive))
+    assert left == [], left
+    assert status == 130, err
+    assert "Traceback" not in err, err
+
+
+def test_an_interrupt_stops_situ_run_too(tmp_path):
+    """Ctrl-C given to `situ bench --e2e` alone while `situ run` runs: it ends, with its assessor."""
+    status, err, left = _interrupt_bench(tmp_path, "20", "5000",
+                                         lambda alive, seen_run: any("situ.cli run" in c for c in alive))
+    assert left == [], left
+    assert status == 130, err
+    assert "Traceback" not in err, err

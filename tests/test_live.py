@@ -240,3 +240,97 @@ def test_the_sink_in_process_skips_to_the_newest_frame():
         sink.close()
     assert logged[-1] == 49 and logged == sorted(logged) and len(logged) < 50
     assert sink.skipped == 50 - len(logged)
+
+
+def test_ctrl_c_does_not_wait_for_the_linger():
+    """Closed because of Ctrl-C (a KeyboardInterrupt on its way through a finally), the sink stops
+    at once instead of serving `linger` more seconds."""
+    from situ.sinks.foxglove_live import FoxgloveLiveSink
+
+    logs = []
+    sink = FoxgloveLiveSink(port=0, linger=60.0, log=logs.append)
+    started = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        try:
+            raise KeyboardInterrupt
+        finally:
+            sink.close()
+    assert time.monotonic() - started < 30.0
+    assert not any("lingering" in line for line in logs), logs
+    # closed normally, it says it lingers and for how long
+    sink = FoxgloveLiveSink(port=0, linger=0.2, log=logs.append)
+    sink.close()
+    assert any("lingering 0.2 s" in line and "Ctrl-C to stop" in line for line in logs), logs
+
+
+def _alive_in_session(sid: int) -> list[str]:
+    """The processes of session `sid` that still run (not zombies): their command lines."""
+    alive = []
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit():
+            continue
+        try:
+            stat = (proc / "stat").read_text()
+            fields = stat[stat.rindex(")") + 2:].split()
+            if int(fields[3]) == sid and fields[0] != "Z":
+                alive.append((proc / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace"))
+        except (OSError, ValueError):
+            continue
+    return alive
+
+
+def _signalled(tmp_path: Path, name: str, proc: subprocess.Popen, ready, timeout: float = 30.0):
+    """Wait until ready() (the run's progress), Ctrl-C the run's process group as a terminal does,
+    wait for it to end: (seconds it took to end, stderr, its processes still running)."""
+    deadline = time.monotonic() + TIMEOUT
+    err = tmp_path / f"{name}.err"
+    try:
+        while not ready(err.read_text()):
+            assert proc.poll() is None and time.monotonic() < deadline, err.read_text()
+            time.sleep(0.05)
+        started = time.monotonic()
+        os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(timeout)
+        except subprocess.TimeoutExpired:
+            pass
+        took = time.monotonic() - started
+        deadline = time.monotonic() + 10
+        while (left := _alive_in_session(proc.pid)) and time.monotonic() < deadline:
+            time.sleep(0.1)
+    finally:
+        if proc.poll() is None:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(10)
+    return took, err.read_text(), left
+
+
+def test_ctrl_c_mid_run_stops_at_once(tmp_path):
+    """`situ run --live --realtime --linger 60`, Ctrl-C'd mid-run: it stops at once (no linger),
+    with no traceback from the assessor's child process."""
+    port = _free_port()
+    proc, out = _start(tmp_path, port, "midrun", "--realtime", "--linger", "60")
+    took, err, left = _signalled(tmp_path, "midrun", proc,
+                                 lambda err: out.exists() and out.read_bytes().count(b"\n") >= 5)
+    assert proc.returncode == 130, err
+    assert took < 20.0, f"took {took:.1f} s to stop:\n{err}"      # 60 s of linger (and 25 s of drive) before
+    assert "lingering" not in err and "Traceback" not in err, err
+    assert err.rstrip().endswith("situ: interrupted"), err
+    assert left == [], left
+
+
+def test_ctrl_c_ends_the_linger(tmp_path):
+    """After the last frame it says it lingers; Ctrl-C then ends it (the run itself was complete)."""
+    port = _free_port()
+    out = tmp_path / "linger.jsonl"
+    with open(tmp_path / "linger.err", "wb") as err:
+        proc = subprocess.Popen([str(SITU), "run", str(ROOT / "fixtures" / "handmade_takeover.jsonl"), "--live",
+                                 "--port", str(port), "--out", str(out), "--linger", "60"],
+                                stdout=subprocess.DEVNULL, stderr=err, cwd=ROOT, start_new_session=True)
+    took, err, left = _signalled(tmp_path, "linger", proc, lambda err: "lingering 60 s" in err)
+    assert proc.returncode == 0, err
+    assert took < 20.0, f"took {took:.1f} s to stop:\n{err}"
+    assert "Ctrl-C to stop" in err and "Traceback" not in err, err
+    assert "situ: 80 frames assessed" in err and out.read_bytes().count(b"\n") == 80
+    assert left == [], left

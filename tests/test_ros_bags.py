@@ -19,6 +19,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from situ import rosmsg
+from situ.frame import FrameError
 from situ.pipeline import assess_records
 from situ.sources import read_records
 from situ.sources import bags
@@ -183,13 +184,17 @@ def test_errors(tmp_path, records, assessed):
     (tmp_path / "garbage.mcap").write_bytes(b"\x89MCAP0\r\n" + b"\0" * 64)
     with pytest.raises(bags.BagError, match="cannot read it as a ROS 2 bag"):
         list(bags.read_bag_records(tmp_path / "garbage.mcap"))
-    # a record that does not fit the messages: named, and no partial bag left
+    # a record that does not fit the messages: named by source, frame (the road line is none) and
+    # field, as situ run names a bad frame; and no partial bag left
     bad = json.loads(json.dumps(records[:4]))
+    assert "road" in bad[0]
     bad[2]["vehicles"][0]["lane"] = "left"
-    with pytest.raises(rosmsg.MessageError, match=r"record 2: vehicles\[0\]\.lane"):
-        bags.convert_records_to_bag(tmp_path / "bad.bag", bad)
+    with pytest.raises(FrameError) as info:
+        bags.convert_records_to_bag(tmp_path / "bad.bag", bad, source="x.jsonl")
+    assert str(info.value) == "x.jsonl: frame 1: field 'vehicles[0].lane': expected an integer, got 'left'"
+    assert (info.value.source, info.value.frame, info.value.field) == ("x.jsonl", 1, "vehicles[0].lane")
     assert not (tmp_path / "bad.bag").exists()
-    with pytest.raises(rosmsg.MessageError):
+    with pytest.raises(FrameError):
         bags.convert_records_to_bag(tmp_path / "bad_dir", bad, "mcap")
     assert not (tmp_path / "bad_dir").exists()
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".situ-bag-")]
@@ -472,3 +477,27 @@ def test_cli_ros_bag(tmp_path, records, capsys):
     assert list(bags.read_bag_records(tmp_path / "again_dir")) == records
     assert main(["ros-bag", str(SCENARIO), str(out)]) == 1  # never overwrites
     assert "exists already" in capsys.readouterr().err
+
+
+def test_cli_ros_bag_names_the_bad_frame(tmp_path, records, capsys):
+    """A bad frame: one line naming the source, the frame as `situ run` numbers it and the field."""
+    from situ.cli import main
+
+    bad = json.loads(json.dumps(records[:40]))
+    assert "road" in bad[0]
+    del bad[31]["vehicles"][1]["velocities"]     # frame 30: the road line is no frame
+    path = tmp_path / "bad.jsonl"
+    path.write_text("".join(json.dumps(r) + "\n" for r in bad))
+    capsys.readouterr()
+    assert main(["ros-bag", str(path), str(tmp_path / "bad.bag")]) == 1
+    err = capsys.readouterr().err
+    assert err == f"situ ros-bag: bad input: {path}: frame 30: field 'vehicles[1].velocities': missing\n"
+    assert not (tmp_path / "bad.bag").exists()
+    # a line that is no JSON: its line and its frame
+    lines = path.read_text().splitlines()
+    lines[31] = "{not json"
+    path.write_text("\n".join(lines) + "\n")
+    assert main(["ros-bag", str(path), str(tmp_path / "bad.bag")]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith(f"situ ros-bag: bad input: {path}:32: frame 30: not valid JSON"), err
+    assert err.count("\n") == 1 and not (tmp_path / "bad.bag").exists()

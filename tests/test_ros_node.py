@@ -27,7 +27,7 @@ from situ.config import Config
 from situ.frame import FrameError
 from situ.kb import UnknownConstant
 from situ.pipeline import Assessor, assess_records
-from situ.ros_node import DriveState, LatestSlot, settings_from_params
+from situ.ros_node import DriveCounter, DriveState, LatestSlot, settings_from_params
 from situ.sources import read_records
 
 # Debian's rospy still calls Condition.notifyAll()
@@ -137,8 +137,11 @@ def test_drive_state_skips_bad_frames_and_restarts():
 
     a0 = state.assess(FRAMES[0])
     assert a0.to_json() == expected.feed(FRAMES[0]).to_json()
-    # a repeated frame (same t) is skipped without touching the pipeline
+    # a repeated frame (same t) is skipped without touching the pipeline; it has its number (situ run
+    # --skip-bad skips it as a bad frame: its time does not increase)
     assert state.assess(FRAMES[0]) is None
+    with pytest.raises(FrameError, match="timestamps must increase"):
+        expected.feed(FRAMES[0])
     # malformed frames are logged and skipped; the drive goes on
     for bad in malformed_frames():
         assert state.assess(bad) is None
@@ -159,6 +162,67 @@ def test_drive_state_skips_bad_frames_and_restarts():
     with pytest.raises(FrameError):
         state.set_road({"road": {"lanes": [0]}})
     assert state.road == {"road": {"lanes": [-1, -2, -3]}}
+
+
+def test_drive_counter_numbers_every_scene_of_a_drive():
+    counter = DriveCounter()
+    assert [counter.scene(t) for t in (0.0, 0.1, 0.1, None, 0.3)] == [(0, 0), (0, 1), (0, 2), (0, 3), (0, 4)]
+    assert counter.road(ROAD) == 1                       # a road starts a drive, from frame 0
+    assert counter.road(ROAD) is None                    # the same road again (latched): nothing new
+    assert [counter.scene(t) for t in (5.0, 5.1)] == [(1, 0), (1, 1)]
+    assert [counter.scene(t) for t in (0.2, 0.3)] == [(2, 0), (2, 1)]   # time went back: a new drive
+    assert counter.road({"road": {"lanes": [-1, -2]}}) == 3
+    assert counter.scene(9.0) == (3, 0)
+
+
+def test_drive_state_numbers_frames_as_they_came():
+    """Frame k of a drive is the k-th scene the publisher sent in it, whether the ones before it
+    were assessed or dropped: as `situ run` numbers the frames of the same recording."""
+    logs = []
+    state = DriveState(Config(), lambda level, text: logs.append((level, text)))
+    counter = DriveCounter()
+    try:
+        state.set_road(ROAD, counter.road(ROAD))
+        numbers = [counter.scene(f["t"]) for f in FRAMES[:10]]   # all of them arrive ...
+        got = [state.assess(FRAMES[i], numbers[i]) for i in (0, 3, 4, 9)]   # ... these are assessed
+        assert [(a.frame, a.t) for a in got] == [(i, FRAMES[i]["t"]) for i in (0, 3, 4, 9)]
+        assert state.drives == 1
+        # time goes back in a scene that is dropped: the next assessed one is frame 1 of a new drive
+        numbers = [counter.scene(f["t"]) for f in FRAMES[:3]]
+        again = state.assess(FRAMES[1], numbers[1])
+        assert (again.frame, again.t) == (1, FRAMES[1]["t"]) and state.drives == 2
+        assert any("new drive (time went back" in text for _, text in logs)
+        # a scene numbered before a new road, handed over after it: not assessed in the new drive
+        old = counter.scene(FRAMES[5]["t"])
+        road = {"road": {"lanes": [-1, -2, -3]}}
+        state.set_road(road, counter.road(road))
+        assert state.assess(FRAMES[5], old) is None and state.drives == 3
+        first = state.assess(FRAMES[0], counter.scene(FRAMES[0]["t"]))
+        assert first.frame == 0
+    finally:
+        state.close()
+
+
+def test_the_next_drive_is_started_ahead():
+    """warm_up() starts the next drive's assessor (its child process loads the KB) before any scene
+    or road: the drive then starts with it, without waiting."""
+    state = DriveState(Config(), lambda level, text: None)
+    try:
+        state.warm_up()
+        spare = state._spare
+        assert spare is not None and spare.alive
+        state.warm_up()                       # one is enough
+        assert state._spare is spare
+        state.set_road(ROAD)
+        assert state.assessor is spare and state._spare is None
+        assert state.assess(FRAMES[0]).frame == 0
+        state.warm_up()                       # the next one, for the next drive
+        nxt = state._spare
+        state.set_road({"road": {"lanes": [-1, -2, -3]}})
+        assert state.assessor is nxt
+    finally:
+        state.close()
+    assert not nxt.alive and not spare.alive    # the children have ended (the old drive's in the background)
 
 
 # --------------------------------------------------------------------------------------------
@@ -441,7 +505,89 @@ def test_a_burst_drops_old_frames_and_ends_on_the_newest(client, start_node):
     ts = [json.loads(j)["t"] for j in client.json]
     assert ts == sorted(set(ts)) and ts[-1] == last
     assert 0 < len(ts) < len(FRAMES)  # frames were dropped, not queued
+    # numbered as they were sent, the dropped ones counted: frame k is the k-th scene
+    assert [(FRAMES[a["frame"]]["t"], a["frame"]) for a in map(json.loads, client.json)] == \
+        [(a["t"], a["frame"]) for a in map(json.loads, client.json)]
     assert node.proc.poll() is None
+
+
+HANDMADE = ROOT / "fixtures" / "handmade_takeover.jsonl"
+
+
+def _play(*args: str, timeout: float = 120) -> subprocess.CompletedProcess:
+    """`situ ros-play ARGS` against the module's roscore (its environment is set)."""
+    return subprocess.run([sys.executable, "-m", "situ.cli", "ros-play", *args], capture_output=True, text=True,
+                          timeout=timeout, stdin=subprocess.DEVNULL, cwd=ROOT)
+
+
+def _assessor_children(pid: int) -> list[int]:
+    """The running child processes of `pid` that multiprocessing spawned (the assessors)."""
+    found = []
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit():
+            continue
+        try:
+            stat = (proc / "stat").read_text()
+            fields = stat[stat.rindex(")") + 2:].split()
+            if int(fields[1]) == pid and fields[0] != "Z" and b"spawn_main" in (proc / "cmdline").read_bytes():
+                found.append(int(proc.name))
+        except (OSError, ValueError):
+            continue
+    return found
+
+
+@ros
+def test_node_frames_are_numbered_as_situ_run_numbers_them(client, start_node):
+    """`situ ros-play RECORDING` to the node: each assessment the node publishes has the frame
+    number and t that `situ run RECORDING` gives that frame (the node may drop frames when it
+    falls behind; the numbering counts them)."""
+    node = start_node()
+    # the next drive's assessor runs before its road comes (beside the current drive's): the first
+    # scenes of the drive are not dropped while a child process loads the KB
+    deadline = time.monotonic() + 60
+    while len(_assessor_children(node.proc.pid)) < 2:
+        assert time.monotonic() < deadline, f"no assessor started ahead:\n{node.output()}"
+        time.sleep(0.1)
+    expected = {a.frame: a.t for a in assess_records(list(read_records(HANDMADE)))}
+    play = _play(str(HANDMADE), "--rate", "1")
+    assert play.returncode == 0, play.stderr
+    last = max(expected)
+    assert client.wait_until(lambda: any(json.loads(j)["frame"] == last for j in client.json), 60), node.output()
+    got = [(a["frame"], a["t"]) for a in map(json.loads, client.json)]
+    print(f"the node assessed {len(got)} of {len(expected)} frames: {[k for k, _ in got]}")
+    assert got == sorted(set(got)) and len(got) >= 10, got
+    assert got == [(k, expected[k]) for k, _ in got]
+    assert node.proc.poll() is None
+
+
+@ros
+def test_ros_play_names_the_bad_frame(client, start_node, tmp_path):
+    """A bad frame stops ros-play with one line naming the file, the frame (as situ run numbers
+    them) and the field, exit status 1; what it published before stays published."""
+    node = start_node()
+    records = list(read_records(HANDMADE))
+    del records[31]["vehicles"][1]["velocities"]          # frame 30 (the road line is no frame)
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text("".join(json.dumps(r) + "\n" for r in records))
+    play = _play(str(bad), "--rate", "0", "--wait", "1")
+    assert play.returncode == 1, play.stderr
+    assert "Traceback" not in play.stderr, play.stderr
+    assert play.stderr.splitlines() == [f"situ ros-play: bad input: {bad}: frame 30: field 'vehicles[1].velocities': "
+                                        "missing (stopped after publishing 30 frames)"], play.stderr
+    # the frames before it went out: the node assesses the newest of them, frame 29
+    assert client.wait_until(lambda: any(json.loads(j)["frame"] == 29 for j in client.json), 60), node.output()
+    assert all(json.loads(j)["frame"] <= 29 for j in client.json)
+
+    lines = HANDMADE.read_text().splitlines()
+    lines[11] = "{not json"
+    bad.write_text("\n".join(lines) + "\n")
+    play = _play(str(bad), "--rate", "0", "--wait", "0")
+    assert play.returncode == 1 and "Traceback" not in play.stderr, play.stderr
+    assert play.stderr.startswith(f"situ ros-play: bad input: {bad}:12: frame 10: not valid JSON"), play.stderr
+    assert play.stderr.count("\n") == 1, play.stderr
+
+    play = _play(str(tmp_path / "missing.jsonl"))
+    assert play.returncode == 2 and "no such file" in play.stderr and "Traceback" not in play.stderr, play.stderr
 
 
 @ros

@@ -266,17 +266,15 @@ def bench(counts=(20, 50, 100, 200, 400), frames: int = 200, baseline_frames: in
           baseline: bool = True, cli: bool = True, attentive: bool = False) -> list[dict]:
     """Every vehicle count in a fresh process, one after the other: clingo keeps every symbol it
     made, so in one process the later sizes would pay for the earlier ones' symbol table and the
-    peak memory would add up (`situ run` recycles its assessor process the same way)."""
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
+    peak memory would add up (`situ run` recycles its assessor process the same way). Ctrl-C
+    ends that process at once (isolated.call_in_child)."""
+    from .isolated import call_in_child
 
     results = []
-    with ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn"),
-                             max_tasks_per_child=1) as pool:
-        for n in counts:
-            row = pool.submit(bench_size, n, frames, baseline_frames, seed, baseline, cli, attentive).result()
-            results.append(row)
-            print(_line(row), file=sys.stderr, flush=True)
+    for n in counts:
+        row = call_in_child(bench_size, n, frames, baseline_frames, seed, baseline, cli, attentive)
+        results.append(row)
+        print(_line(row), file=sys.stderr, flush=True)
     return results
 
 

@@ -15,17 +15,17 @@ from __future__ import annotations
 
 import itertools
 import json
-import multiprocessing
+import signal
 import statistics
 import subprocess
 import sys
 import tempfile
 import threading
 import time
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from .bench import WARM_UP, Verdicts, _percentile, scene_stream, shown
+from .isolated import call_in_child
 
 SUMO_SCENARIO = Path(__file__).resolve().parents[2] / "fixtures" / "construction_site.jsonl"
 FLOOR_FRAMES = 60     # the floor's frames per scene: a fresh solve each, so it stays quick
@@ -59,8 +59,12 @@ def time_run(recording: Path) -> dict:
             stalled = threading.Event()
             watchdog = threading.Thread(target=_watch, args=(proc, stamps, t0, stalled), daemon=True)
             watchdog.start()
-            for _ in proc.stdout:
-                stamps.append(time.perf_counter())
+            try:
+                for _ in proc.stdout:
+                    stamps.append(time.perf_counter())
+            except BaseException:       # Ctrl-C: `situ run` stops too (Popen would leave it running)
+                _interrupt(proc)
+                raise
         wall = time.perf_counter() - t0       # the process has exited (Popen's exit waits for it)
         watchdog.join()
         errors.seek(0)
@@ -84,6 +88,20 @@ def time_run(recording: Path) -> dict:
         "p99_ms": _percentile(intervals, 0.99) * 1000,
         "fps_steady": len(intervals) / sum(intervals),
     }
+
+
+def _interrupt(proc: subprocess.Popen) -> None:
+    """Stop `situ run` as Ctrl-C stops it (it ends its assessor's child process): a Ctrl-C in the
+    terminal has reached it too, so it gets a second of its own first; then SIGINT, then, after
+    5 s more, SIGKILL."""
+    for signal_it, wait in ((None, 1.0), (signal.SIGINT, 5.0), (signal.SIGKILL, None)):
+        if signal_it is not None:
+            proc.send_signal(signal_it)
+        try:
+            proc.wait(wait)
+            return
+        except subprocess.TimeoutExpired:
+            pass
 
 
 def _watch(proc: subprocess.Popen, stamps: list[float], t0: float, stalled: threading.Event) -> None:
@@ -133,25 +151,23 @@ def bench_e2e(counts=(20, 200), frames: int = 300, seed: int = 1, report=None) -
     """The attentive scene for each vehicle count, then the SUMO scenario, one after the other, each
     floor after its run: nothing competes with `situ run` (its parent and its assessor's child
     process) for the 2 cores. Each floor runs in a fresh process: clingo keeps every symbol it
-    made (see bench.bench)."""
+    made (see bench.bench). Ctrl-C ends `situ run` and that process at once."""
     scenes = [(f"attentive driver, {n} vehicles", "attentive", list(scene_stream(n, frames, seed, attentive=True)))
               for n in counts]
     sumo = sumo_records(frames)
     scenes.append((f"SUMO {SUMO_SCENARIO.name}, up to {most_vehicles(sumo)} vehicles", "sumo", sumo))
     results = []
-    with tempfile.TemporaryDirectory() as tmp, \
-            ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn"),
-                                max_tasks_per_child=1) as pool:
+    with tempfile.TemporaryDirectory() as tmp:
         for k, (name, kind, records) in enumerate(scenes):
             path = Path(tmp) / f"scene{k}.jsonl"
             path.write_text("".join(json.dumps(r) + "\n" for r in records), encoding="utf-8")
             row = {"scene": name, "kind": kind, "vehicles": most_vehicles(records), **time_run(path)}
-            row["floor_ms"] = pool.submit(floor_ms, str(path)).result()
+            row["floor_ms"] = call_in_child(floor_ms, str(path))
             row["floor_fps"] = 1000 / row["floor_ms"]
             results.append(row)
             if report:
                 report(line(row))
-        fixed = pool.submit(fixed_ms).result()
+        fixed = call_in_child(fixed_ms)
     for row in results:
         row["fixed_ms"] = fixed
     return results

@@ -14,12 +14,22 @@ fresh child and the old one exits, taking its symbols with it.
 A child that cannot start (the KB does not load: check_kb's KBError, with
 clingo's messages) or that dies reports it to the parent as an exception, never
 as a traceback of the child or a broken pipe.
+
+Ctrl-C is the parent's: a terminal sends SIGINT to the whole process group, so
+the children ignore it (from their first instruction when started from the
+main thread, see children_ignore_sigint) and print nothing; the parent, on its
+KeyboardInterrupt, closes them (close() ends a child that is still working at
+once). call_in_child runs one function in a fresh process the same way (the
+benchmarks' vehicle counts).
 """
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing as mp
 import os
+import signal
+import threading
 import traceback
 from collections import deque
 from pathlib import Path
@@ -87,7 +97,101 @@ def resident_mb(pid: int | str = "self") -> float:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
 
 
+def ignore_sigint() -> None:
+    """In a child process: leave Ctrl-C to the parent, which closes the child (no KeyboardInterrupt
+    traceback from the child)."""
+    with contextlib.suppress(ValueError):   # not the main thread: it keeps what it inherited
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+@contextlib.contextmanager
+def children_ignore_sigint():
+    """Processes started inside ignore SIGINT from their first instruction: a spawned child
+    inherits an ignored signal, and Python then installs no KeyboardInterrupt handler, so a Ctrl-C
+    while the child still imports prints no traceback either. Signal handlers belong to the main
+    thread: elsewhere this does nothing (the child's target calls ignore_sigint() first thing). A
+    Ctrl-C in the few milliseconds of the start itself is lost."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    try:
+        previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    except ValueError:      # not the main interpreter
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous if previous is not None else signal.SIG_DFL)
+
+
+def _end_process(process, wait: float) -> None:
+    """Wait up to `wait` s for a child to exit, then terminate it (then kill it)."""
+    process.join(timeout=wait)
+    if process.is_alive():
+        process.terminate()
+        process.join(timeout=5)
+    if process.is_alive():
+        process.kill()
+        process.join(timeout=5)
+
+
+def _call(conn, fn, args) -> None:
+    ignore_sigint()
+    try:
+        try:
+            result = ("ok", fn(*args))
+        except Exception as err:  # noqa: BLE001 - raised again in the parent
+            result = ("raise", err)
+        try:
+            conn.send(result)
+        except Exception:  # noqa: BLE001 - an exception that does not pickle: its traceback
+            if result[0] != "raise":
+                raise
+            conn.send(("error", "".join(traceback.format_exception(result[1]))))
+    except (EOFError, OSError):   # the parent went away
+        pass
+
+
+def call_in_child(fn, *args):
+    """fn(*args) in a fresh spawned process (its clingo symbols die with it): its result, or its
+    exception raised here (a RuntimeError with the child's traceback if the exception does not
+    pickle). The child ignores Ctrl-C; an interrupt (any exception) here ends it at once.
+    `fn` and the arguments must pickle (a module-level function)."""
+    context = mp.get_context("spawn")
+    conn, child = context.Pipe(duplex=False)
+    process = context.Process(target=_call, args=(child, fn, args), daemon=True)
+    with children_ignore_sigint():
+        process.start()
+    child.close()
+    answered = False
+    try:
+        try:
+            status, value = conn.recv()
+        except EOFError:
+            process.join(timeout=5)
+            raise AssessorDied(f"the child process ended without an answer (exit code {process.exitcode})") \
+                from None
+        answered = True
+    finally:
+        conn.close()
+        _end_process(process, 5.0 if answered else 0.0)
+    if status == "raise":
+        raise value
+    if status == "error":
+        raise RuntimeError(f"the child process failed:\n{value}")
+    return value
+
+
 def _serve(conn, config: Config, source: str, state) -> None:
+    ignore_sigint()
+    try:
+        _serve_requests(conn, config, source, state)
+    except (EOFError, OSError):     # the parent went away (closed its end, exited): nothing to say
+        pass
+
+
+def _serve_requests(conn, config: Config, source: str, state) -> None:
     try:
         check_kb(clingo_args=tuple(config.clingo_args()))
         from .pipeline import Assessor
@@ -118,8 +222,9 @@ def _serve(conn, config: Config, source: str, state) -> None:
             conn.send(failed)
             continue
         if kind == "feed":
+            record, index = payload
             try:
-                result = assessor.feed(payload)
+                result = assessor.feed(record, index=index)
                 conn.send(("ok", (result, resident_mb())))
             except FrameError as err:
                 conn.send(("frame_error", err))
@@ -188,20 +293,28 @@ class IsolatedAssessor:
         self._ended = False                # "end" sent after the last of them
         self._waiting = _NONE              # the next record, read from the source, not sent yet
         self._unreadable: FrameError | None = None   # the source's error, due after those in flight
+        self._unanswered = 0               # requests sent (or being sent) to the child, not answered yet
         self._start(None)
 
     def _start(self, state) -> None:
         self._conn, child = self._context.Pipe()
         self._process = self._context.Process(target=_serve, args=(child, self.config, self.source, state),
                                               daemon=True)
-        self._process.start()
+        with children_ignore_sigint():   # Ctrl-C is the parent's (see the module's docstring)
+            self._process.start()
         child.close()
+        self._unanswered = 0
+
+    #: the requests the child answers ("end" and "stop" it does not)
+    _ANSWERED = frozenset({"feed", "next", "config", "snapshot"})
 
     def _call(self, kind, payload=None):
         self._send(kind, payload)
         return self._answer()
 
     def _send(self, kind, payload) -> None:
+        if kind in self._ANSWERED:
+            self._unanswered += 1    # counted first: a send cut short by Ctrl-C leaves the child busy
         try:
             self._conn.send((kind, payload))
         except (EOFError, OSError) as err:   # BrokenPipeError, ConnectionResetError: the child is gone
@@ -217,6 +330,7 @@ class IsolatedAssessor:
             status, value = self._conn.recv()
         except (EOFError, OSError) as err:
             self._died(err)
+        self._unanswered -= 1
         if status == "frame_error":
             raise value
         if status == "kb_error":
@@ -225,10 +339,11 @@ class IsolatedAssessor:
             raise RuntimeError(f"the assessor process failed:\n{value}")
         return value
 
-    def feed(self, record: dict):
+    def feed(self, record: dict, index: int | None = None):
+        """Assessor.feed in the child (`index`: the frame's number, see Assessor.feed)."""
         if self._due():
             self.recycle()
-        result, self.child_rss_mb = self._call("feed", record)
+        result, self.child_rss_mb = self._call("feed", (record, index))
         if result is not None:
             self._since += 1
         return result
@@ -299,17 +414,28 @@ class IsolatedAssessor:
         self.recycles += 1
 
     def _stop(self) -> None:
-        try:
-            self._conn.send(("stop", None))
-        except (BrokenPipeError, OSError):
-            pass
-        self._process.join(timeout=5)
-        if self._process.is_alive():
-            self._process.kill()
+        """End the child: an idle one is told to stop and exits; one still working on a request
+        (the parent was interrupted, or left a stream) is ended at once, its answers unread."""
+        busy = self._unanswered > 0
+        if not busy:
+            try:
+                self._conn.send(("stop", None))
+            except (BrokenPipeError, OSError):
+                pass
         self._conn.close()
+        _end_process(self._process, 0.0 if busy else 5.0)
+        self._unanswered = 0
+        self._in_flight.clear()
 
     def close(self) -> None:
-        self._stop()
+        """End the child process (at once if it is still working: nothing of it is needed)."""
+        if not self._conn.closed:
+            self._stop()
+
+    @property
+    def alive(self) -> bool:
+        """Whether the child process runs (False after close(), or when it died)."""
+        return not self._conn.closed and self._process.is_alive()
 
     def __enter__(self):
         return self

@@ -64,9 +64,14 @@ class Assessor:
 
     # -- records -----------------------------------------------------------
 
-    def feed(self, record: dict) -> Assessment | None:
-        """Take one record (CONTRACT.md dict): a road line sets the road, a frame is assessed."""
-        frame = self._frame_of(record)
+    def feed(self, record: dict, index: int | None = None) -> Assessment | None:
+        """Take one record (a docs/FORMATS.md dict): a road line sets the road, a frame is assessed.
+
+        A frame's number (the assessment's ``frame``) counts the frame records fed, bad ones
+        included; ``index`` gives it instead, for a caller that did not feed every frame of the
+        input (the ROS node drops a scene when a newer one waits): frames after the last one fed,
+        ``frames_seen`` or more, and the frames not fed count as skipped."""
+        frame = self._frame_of(record, index)
         return None if frame is None else self.step(frame)
 
     # -- frames ------------------------------------------------------------
@@ -189,15 +194,19 @@ class Assessor:
                 if loading is not None:
                     loading.cancel()
 
-    def _frame_of(self, record: dict) -> Frame | None:
-        """The validated frame of a record, or None for the road line (which sets the road)."""
+    def _frame_of(self, record: dict, index: int | None = None) -> Frame | None:
+        """The validated frame of a record, or None for the road line (which sets the road).
+        `index`: the frame's number (see feed); by default the next one."""
         if is_road_record(record):
             if self.frames_seen:
                 raise FrameError(self.source, self.frames_seen, "road", "the road line must come before the frames")
             self.road = parse_road(record, source=self.source, on_unknown=self._unknown)
             return None
-        index = self.frames_seen
-        self.frames_seen += 1
+        if index is None:
+            index = self.frames_seen
+        elif isinstance(index, bool) or not isinstance(index, int) or index < self.frames_seen:
+            raise ValueError(f"frame number {index!r}: the next frame is number {self.frames_seen} or later")
+        self.frames_seen = index + 1
         return parse_frame(record, source=self.source, index=index, road=self.road, previous_t=self.previous_t,
                            on_unknown=self._unknown)
 

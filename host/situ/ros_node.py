@@ -22,12 +22,16 @@ A private parameter that is none of these (``~fixation_treshold``) is an error, 
 ``~consts`` that is no ``#const`` of the KB: the node logs it with the close names and exits with
 status 2 at start instead of running with the KB's defaults.
 
-The node never queues frames: the subscriber keeps at most one message (queue_size=1) and a
-single worker always assesses the newest scene, dropping those it could not get to (counted and
-logged). A message that does not convert or does not validate is logged and skipped; a scene
+The node never queues frames: the subscriber's callback only numbers each scene and puts it into a
+one-message slot (situ.mailbox.LatestSlot), and a single worker always assesses the newest scene,
+dropping those it could not get to (counted and logged). A message that does not convert or does not validate is logged and skipped; a scene
 whose ``t`` goes back in time (a restarted simulator or bag) starts a new drive; a repeated ``t``
-is skipped. The message classes are generated at run time from ros/situ_msgs (genpy), so no
-catkin build is needed.
+is skipped. The scenes are numbered as they arrive (DriveCounter), dropped and skipped ones
+included, so an assessment's ``frame`` is the scene's number in its drive, as `situ run` numbers
+the frames of the same recording (``--skip-bad``). The next drive's assessor is started ahead (at
+the start and whenever no scene is waiting), so the first scenes of a drive are not dropped while
+its child process loads the KB. The message classes are generated at run time from
+ros/situ_msgs (genpy), so no catkin build is needed.
 
 With ``situ ros --live`` the node also serves each road and assessed scene over the Foxglove
 WebSocket protocol (situ.sinks.foxglove_live; the MCAP replay's /scene, /assessment and /tf): the
@@ -39,6 +43,7 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import json
+import math
 import sys
 import threading
 import time
@@ -140,11 +145,60 @@ def settings_from_params(
     return config, node, warnings
 
 
+class DriveCounter:
+    """Numbers the scenes of a publisher as they arrive: ``(drive, index)``, the index-th scene
+    (from 0) of the drive-th drive, every scene counted, whether it is assessed later or not (the
+    node drops a scene when a newer one waits, skips a bad or repeated one). So frame k of a drive
+    is the k-th scene the publisher sent in it, as `situ run` numbers the frames of the same
+    recording. A drive starts with a road that differs from the last one and when time goes back
+    (a restarted simulator or bag). Thread-safe (rospy's callbacks call it)."""
+
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.drive = 0          # 0: the scenes before any road
+        self._next = 0          # the index of the next scene of the drive
+        self._road: dict | None = None
+        self._last_t: float | None = None
+
+    def road(self, record: dict) -> int | None:
+        """The drive a (valid) road starts, or None when it is the current road again (a latched
+        topic re-delivers it)."""
+        with self.lock:
+            if record == self._road:
+                return None
+            self._road = record
+            return self._new_drive()
+
+    def scene(self, t: Any) -> tuple[int, int]:
+        """The number ``(drive, index)`` of a scene at scenario time ``t`` (seconds)."""
+        with self.lock:
+            return self._scene(t)
+
+    def _scene(self, t: Any) -> tuple[int, int]:
+        number = isinstance(t, (int, float)) and not isinstance(t, bool) and math.isfinite(t)
+        if number and self._last_t is not None and t < self._last_t:
+            self._new_drive()
+        if number:
+            self._last_t = float(t)
+        index, self._next = self._next, self._next + 1
+        return self.drive, index
+
+    def _new_drive(self) -> int:
+        self.drive += 1
+        self._next = 0
+        self._last_t = None
+        return self.drive
+
+
 class DriveState:
     """The assessing side of the node, without ROS: roads and scene records in, assessments out.
 
-    Keeps one assessor per drive; starts a new one when the road changes or time goes back.
-    ``log(level, text)`` receives the node's messages (levels: debug, info, warn, error).
+    Keeps one assessor per drive (see DriveCounter: a new road, time going back); a frame's number
+    is the scene's number in its drive (``number=(drive, index)`` from the node's DriveCounter, which
+    numbers the scenes as they arrive; by default this state's own, counting the scenes given to
+    assess). ``warm_up()`` starts the next drive's assessor ahead (its child process loads the KB
+    while nothing waits for it). ``log(level, text)`` receives the node's messages (levels: debug,
+    info, warn, error).
     """
 
     def __init__(self, config: Config, log: Callable[[str, str], None], source: str = "ros"):
@@ -153,53 +207,89 @@ class DriveState:
         self.source = source
         self.road: dict | None = None
         self.assessor = None
+        self.drive: int | None = None   # the DriveCounter number of the current drive
         self.last_t: float | None = None
         self.drives = 0
         self.assessed = 0
         self.skipped = 0
+        self.counter = DriveCounter()   # numbers the scenes and roads given without a number
+        self._spare = None              # the next drive's assessor, started ahead (warm_up)
+        self._closing: list[threading.Thread] = []   # ended drives' assessors, closing
 
-    def _new_drive(self, why: str) -> None:
+    def _assessor(self, drive: int):
         # A live node runs for hours: assess in a child process recycled every 1,000 frames, since
         # clingo never frees a symbol (situ/isolated.py).
         from situ.isolated import IsolatedAssessor
 
+        return IsolatedAssessor(config=self.config, source=f"{self.source} drive {drive}", recycle_every=1000)
+
+    def warm_up(self) -> None:
+        """Start the next drive's assessor now, unless it runs already: a child process takes a
+        moment to load the KB, and the scenes that came meanwhile would be dropped."""
+        if self._spare is not None and not self._spare.alive:
+            self._spare.close()
+            self._spare = None
+        if self._spare is None:
+            self._spare = self._assessor(self.drives + 1)
+
+    def _new_drive(self, why: str, drive: int) -> None:
         self.drives += 1
-        if self.assessor is not None:
-            self.assessor.close()
-        self.assessor = IsolatedAssessor(config=self.config, source=f"{self.source} drive {self.drives}",
-                                         recycle_every=1000)
+        if self.assessor is not None:    # its child process exits on its own time, not the new drive's
+            closing = threading.Thread(target=self.assessor.close, name="situ-drive-end", daemon=True)
+            closing.start()
+            self._closing = [t for t in self._closing if t.is_alive()] + [closing]
+        self.warm_up()                   # no-op when it was started ahead
+        self.assessor, self._spare = self._spare, None
+        self.drive = drive
         self.last_t = None
         if self.drives > 1:
             self.log("info", f"new drive ({why})")
         if self.road is not None:
             self.assessor.feed(self.road)
 
-    def set_road(self, record: dict) -> None:
-        if record == self.road and self.assessor is not None:
-            return  # the same road again (a latched topic re-delivers it)
+    def set_road(self, record: dict, drive: int | None = None) -> None:
+        """A road: a new drive unless it is the current road again. ``drive``: the drive it starts
+        (DriveCounter.road of the node's counter, which has judged it new); by default this state's
+        own counter judges it. Raises FrameError for a bad road (the old one stays)."""
         from situ.frame import parse_road
 
+        if drive is None and record == self.road and self.assessor is not None:
+            return  # the same road again (a latched topic re-delivers it)
         parse_road(record, source=f"{self.source} road")  # raises FrameError: keep the old road
+        if drive is None:
+            drive = self.counter.road(record)
+            if drive is None:      # the counter's last road (the current one): nothing new
+                return
         self.road = record
         self.log("info", f"road: {json.dumps(record['road'], sort_keys=True)}")
-        self._new_drive("a new road")
+        self._new_drive("a new road", drive)
 
-    def assess(self, record: dict):
-        """The Assessment of one frame record, or None when it is skipped (logged)."""
+    def assess(self, record: dict, number: tuple[int, int] | None = None):
+        """The Assessment of one frame record, or None when it is skipped (logged). ``number``:
+        ``(drive, index)`` of the scene (DriveCounter.scene); by default this state's counter
+        numbers it."""
         from situ.frame import FrameError
 
         t = record.get("t")
-        if self.assessor is None:
-            self._new_drive("start")
-        elif isinstance(t, (int, float)) and self.last_t is not None:
-            if t == self.last_t:
-                self.skipped += 1
-                self.log("debug", f"skipping a repeated frame at t={t}")
-                return None
-            if t < self.last_t:
-                self._new_drive(f"time went back from {self.last_t} to {t}")
+        drive, index = number if number is not None else self.counter.scene(t)
+        if self.drive is not None and drive < self.drive:
+            self.skipped += 1    # a scene of a drive that has ended (it came before the new road)
+            self.log("debug", f"skipping a scene of an earlier drive at t={t}")
+            return None
+        if self.assessor is None or drive != self.drive:
+            if self.assessor is None:
+                why = "start"
+            elif isinstance(t, (int, float)) and self.last_t is not None and t < self.last_t:
+                why = f"time went back from {self.last_t} to {t}"
+            else:
+                why = "time went back"   # in a scene dropped in between
+            self._new_drive(why, drive)
+        elif isinstance(t, (int, float)) and t == self.last_t:
+            self.skipped += 1
+            self.log("debug", f"skipping a repeated frame at t={t}")
+            return None
         try:
-            assessment = self.assessor.feed(record)
+            assessment = self.assessor.feed(record, index=index)
         except FrameError as err:
             self.skipped += 1
             self.log("warn", f"skipping a malformed scene: {err}")
@@ -207,6 +297,16 @@ class DriveState:
         self.last_t = float(t)
         self.assessed += 1
         return assessment
+
+    def close(self) -> None:
+        """End the assessors' child processes (the drive's and the one started ahead)."""
+        for assessor in (self.assessor, self._spare):
+            if assessor is not None:
+                assessor.close()
+        self.assessor = self._spare = None
+        for closing in self._closing:
+            closing.join(timeout=10)
+        self._closing = []
 
 
 # --------------------------------------------------------------------------------------------
@@ -243,9 +343,10 @@ class SituNode:
         classes = rosmsg.genpy_classes()
         self.flavour = rosmsg.GenpyFlavour(classes)
         self.state = DriveState(self.config, self._log, source=rospy.get_name())
-        self.slot = LatestSlot()
-        self._road_lock = threading.Lock()
-        self._pending_road = None
+        self.state.warm_up()   # the first drive's assessor loads the KB before any scene comes
+        self.slot = LatestSlot()   # ((drive, index), Scene): the newest scene, numbered as it came
+        self._arrival_lock = threading.Lock()
+        self._pending_road = None  # (record, drive): a new road, not handled yet
         self.malformed = 0
         self.live = live
         s = self.settings
@@ -253,8 +354,10 @@ class SituNode:
         self.pub_attention = rospy.Publisher(s["attention_topic"], String, queue_size=10)
         self.pub_json = rospy.Publisher(s["json_topic"], String, queue_size=10) if s["json_topic"] else None
         self.sub_road = rospy.Subscriber(s["road_topic"], classes["situ_msgs/Road"], self._on_road, queue_size=1)
+        # queue_size=None: rospy hands every scene to _on_scene (with a queue size it would drop the
+        # older of a burst unseen), which only numbers it and puts it into the slot, which does the dropping
         self.sub_scene = rospy.Subscriber(
-            s["scene_topic"], classes["situ_msgs/Scene"], self._on_scene, queue_size=1, buff_size=1 << 24
+            s["scene_topic"], classes["situ_msgs/Scene"], self._on_scene, queue_size=None, buff_size=1 << 24
         )
         consts = ", ".join(f"{k}={v}" for k, v in sorted(self.config.consts.items())) or "KB defaults"
         rospy.loginfo(
@@ -266,19 +369,32 @@ class SituNode:
         {"debug": self.rospy.logdebug, "info": self.rospy.loginfo, "warn": self.rospy.logwarn,
          "error": self.rospy.logerr}[level](text)  # fmt: skip
 
-    # callbacks run on rospy's threads: they only hand over
+    # callbacks run on rospy's threads: they number the scenes as they come and hand them over
     def _on_scene(self, msg) -> None:
-        self.slot.put(msg)
+        with self._arrival_lock:   # numbered and handed over in one go: the slot keeps their order
+            number = self.state.counter.scene(getattr(msg, "t", None))
+            self.slot.put((number, msg))
 
     def _on_road(self, msg) -> None:
-        with self._road_lock:
-            self._pending_road = msg
+        from situ.frame import parse_road
+
+        try:
+            record = rosmsg.road_to_record(msg)
+            parse_road(record, source=f"{self.rospy.get_name()} road", on_unknown=None)
+        except ValueError as err:  # FrameError, MessageError
+            self.malformed += 1
+            self.rospy.logwarn(f"situ: ignoring a malformed road: {err}")
+            return
+        with self._arrival_lock:   # a scene numbered in the new drive finds the road waiting
+            drive = self.state.counter.road(record)
+            if drive is not None:  # not the current road again (latched topics re-deliver it)
+                self._pending_road = (record, drive)
         self.slot.wake()
 
     def _take_road(self):
-        with self._road_lock:
-            msg, self._pending_road = self._pending_road, None
-        return msg
+        with self._arrival_lock:
+            road, self._pending_road = self._pending_road, None
+        return road
 
     def spin(self) -> None:
         """Assess until ROS shuts down (the worker runs on the calling thread)."""
@@ -286,19 +402,26 @@ class SituNode:
         rospy.on_shutdown(self.slot.wake)
         last_report = time.monotonic()
         while not rospy.is_shutdown():
+            ok, item = self.slot.take(timeout=0.25)
             road = self._take_road()
+            if rospy.is_shutdown():
+                break
+            # a new road goes first, unless the scene came before it (its drive is the one before)
+            if road is not None and not (ok and item[0][0] < road[1]):
+                self._handle_road(*road)
+                road = None
+            if ok:
+                self._handle_scene(*item)
             if road is not None:
-                self._handle_road(road)
-            ok, msg = self.slot.take(timeout=0.25)
-            if ok and not rospy.is_shutdown():
-                if self._pending_road is not None:  # a road that came with this scene goes first
-                    self._handle_road(self._take_road())
-                self._handle_scene(msg)
+                self._handle_road(*road)
+            if not ok and road is None:
+                self.state.warm_up()   # idle (a drive has ended?): the next drive's assessor starts now
             if time.monotonic() - last_report > 30.0:
                 last_report = time.monotonic()
                 self._report(rospy.loginfo)
         # rospy's logging is closed by now: the summary goes to standard error
         self._report(lambda text: print(text, file=sys.stderr, flush=True))
+        self.state.close()
         if self.live is not None:
             self.live.close()
 
@@ -309,18 +432,20 @@ class SituNode:
             f"{self.slot.dropped} dropped (newer frame waiting), {self.malformed + st.skipped} skipped"
         )
 
-    def _handle_road(self, msg) -> None:
+    def _handle_road(self, record: dict, drive: int) -> None:
         try:
-            record = rosmsg.road_to_record(msg)
-            self.state.set_road(record)
-        except ValueError as err:  # FrameError, MessageError
+            self.state.set_road(record, drive)
+        except ValueError as err:  # FrameError (checked in _on_road already)
             self.malformed += 1
             self.rospy.logwarn(f"situ: ignoring a malformed road: {err}")
+            return
+        except Exception as err:  # noqa: BLE001 - keep the node alive, say what happened
+            self.rospy.logerr(f"situ: starting a drive for the new road failed: {err!r}")
             return
         if self.live is not None:
             self.live.write(record, None)
 
-    def _handle_scene(self, msg) -> None:
+    def _handle_scene(self, number: tuple[int, int], msg) -> None:
         rospy = self.rospy
         if self.settings["wait_for_road"] and self.state.road is None:
             rospy.logwarn_throttle(10.0, "situ: waiting for a road on %s" % self.settings["road_topic"])
@@ -332,7 +457,7 @@ class SituNode:
             rospy.logwarn(f"situ: skipping a scene that does not convert: {err!r}")
             return
         try:
-            assessment = self.state.assess(record)
+            assessment = self.state.assess(record, number)
         except Exception as err:  # noqa: BLE001 - keep the node alive, say what happened
             self.malformed += 1
             rospy.logerr(f"situ: assessing the scene at t={record.get('t')} failed: {err!r}")
@@ -380,9 +505,16 @@ def run_node(
         except RuntimeError as err:  # situ.sinks.foxglove_live.LiveViewError: the port is taken
             rospy.logfatal(f"situ: not started: {err}")
             rospy.signal_shutdown("no live view")
+            node.state.close()
             return 2
     node.spin()
     return 0
+
+
+@dataclasses.dataclass
+class Played:
+    """What play() has published so far (also when it stops at a bad record)."""
+    sent: int = 0
 
 
 def play(
@@ -394,10 +526,18 @@ def play(
     name: str = "situ_play",
     argv: list[str] | None = None,
     wait: float = 1.0,
+    source: str = "<input>",
+    played: Played | None = None,
 ) -> int:
     """Publish records (a scenario or a recording) on the scene and road topics in scene time
-    scaled by ``rate`` (0: as fast as possible). The road is latched. Returns the frames sent."""
+    scaled by ``rate`` (0: as fast as possible). The road is latched. Returns the frames sent.
+
+    A record that does not fit the messages raises situ.frame.FrameError naming ``source``, the
+    frame (numbered as `situ run` numbers them) and the field, as does a line ``records`` cannot
+    read; what was published before it goes out first (``played.sent`` frames)."""
     import rospy
+
+    from situ.sources.bags import record_error
 
     rospy.init_node(name, argv=argv, anonymous=True)
     classes = rosmsg.genpy_classes()
@@ -407,26 +547,39 @@ def play(
     deadline = time.monotonic() + wait  # let subscribers connect
     while time.monotonic() < deadline and not rospy.is_shutdown():
         time.sleep(0.05)
-    sent = 0
+    played = played if played is not None else Played()
+    frame = 0  # the number of the next frame (the road line is none)
     t0 = wall0 = None
-    for record in records:
-        if rospy.is_shutdown():
-            break
-        now_ns = rospy.Time.now().to_nsec()
-        if "road" in record:
-            pub_road.publish(rosmsg.record_to_road(record, flavour, now_ns))
-            # the road and the scenes go over separate connections: give the road a head start, or a
-            # node that does not wait for the road assesses the first scene without it
-            time.sleep(min(wait, 0.5))
-            continue
-        t = float(record["t"])
-        if t0 is None:
-            t0, wall0 = t, time.monotonic()
-        elif rate > 0:
-            delay = wall0 + (t - t0) / rate - time.monotonic()
-            if delay > 0:
-                time.sleep(delay)
-        pub_scene.publish(rosmsg.record_to_scene(record, flavour, rospy.Time.now().to_nsec()))
-        sent += 1
-    time.sleep(0.2)  # let the last messages go out
-    return sent
+    try:
+        for record in records:
+            if rospy.is_shutdown():
+                break
+            now_ns = rospy.Time.now().to_nsec()
+            if isinstance(record, Mapping) and "road" in record:
+                try:
+                    road = rosmsg.record_to_road(record, flavour, now_ns)
+                except rosmsg.MessageError as err:
+                    raise record_error(err, source, None) from None
+                pub_road.publish(road)
+                # the road and the scenes go over separate connections: give the road a head start, or a
+                # node that does not wait for the road assesses the first scene without it
+                time.sleep(min(wait, 0.5))
+                continue
+            try:
+                scene = rosmsg.record_to_scene(record, flavour, 0)   # checks t, the fields, the values
+            except rosmsg.MessageError as err:
+                raise record_error(err, source, frame) from None
+            t = float(record["t"])
+            if t0 is None:
+                t0, wall0 = t, time.monotonic()
+            elif rate > 0:
+                delay = wall0 + (t - t0) / rate - time.monotonic()
+                if delay > 0:
+                    time.sleep(delay)
+            scene.header = flavour.header(rospy.Time.now().to_nsec())   # stamped as it goes out
+            pub_scene.publish(scene)
+            played.sent += 1
+            frame += 1
+    finally:
+        time.sleep(0.2)  # let the last messages go out (also before a bad record stops the play)
+    return played.sent

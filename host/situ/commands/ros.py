@@ -143,25 +143,51 @@ def run(args: argparse.Namespace) -> int:
 
 
 def run_play(args: argparse.Namespace) -> int:
+    """Exit status 0; 1 for a bad frame or road (the frames before it are published: one line on
+    standard error names the file, the frame and the field); 2 when the recording cannot be read."""
+    from situ.commands.run import recording_problem
+
+    problem = recording_problem("situ ros-play", args.recording)
+    if problem:
+        print(problem, file=sys.stderr)
+        return 2
     if not _import_ros():
         return 1
-    from situ.ros_node import play
+    from situ.frame import FrameError
+    from situ.ros_node import Played, play
     from situ.sources import read_records
+    from situ.sources.bags import BagError
 
     _master_hint("situ ros-play")
-    sent = play(
-        read_records(args.recording),
-        rate=args.rate,
-        scene_topic=args.scene_topic,
-        road_topic=args.road_topic,
-        argv=[sys.argv[0], *args.ros_args],
-        wait=args.wait,
-    )
-    print(f"situ ros-play: published {sent} frames", file=sys.stderr)
+    played = Played()
+    try:
+        play(
+            read_records(args.recording),
+            rate=args.rate,
+            scene_topic=args.scene_topic,
+            road_topic=args.road_topic,
+            argv=[sys.argv[0], *args.ros_args],
+            wait=args.wait,
+            source=args.recording,
+            played=played,
+        )
+    except FrameError as err:
+        print(f"situ ros-play: bad input: {err} (stopped after publishing {_frames(played.sent)})",
+              file=sys.stderr)
+        return 1
+    except (BagError, OSError) as err:
+        print(f"situ ros-play: {args.recording}: {err}", file=sys.stderr)
+        return 2
+    print(f"situ ros-play: published {_frames(played.sent)}", file=sys.stderr)
     return 0
 
 
+def _frames(n: int) -> str:
+    return f"{n} frame" if n == 1 else f"{n} frames"
+
+
 def run_bag(args: argparse.Namespace) -> int:
+    from situ.frame import FrameError
     from situ.rosmsg import MessageError
     from situ.sources import read_records
     from situ.sources.bags import BagError, convert_records_to_bag
@@ -169,8 +195,11 @@ def run_bag(args: argparse.Namespace) -> int:
     try:
         frames = convert_records_to_bag(
             args.output, read_records(args.input), args.fmt,
-            scene_topic=args.scene_topic, road_topic=args.road_topic, start=args.start,
+            scene_topic=args.scene_topic, road_topic=args.road_topic, start=args.start, source=args.input,
         )
+    except FrameError as err:     # a record that does not fit the messages, a line that is no JSON
+        print(f"situ ros-bag: bad input: {err}", file=sys.stderr)
+        return 1
     except (MessageError, BagError, FileExistsError, FileNotFoundError, ValueError) as err:
         print(f"situ ros-bag: {err}", file=sys.stderr)
         return 1

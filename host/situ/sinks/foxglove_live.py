@@ -134,19 +134,27 @@ class FoxgloveLiveSink:
         """Wait until a client has subscribed to a channel (True) or the timeout passed."""
         return self._listener.wait(timeout)
 
-    def close(self) -> None:
-        """Log the newest frame still waiting, keep serving ``linger`` seconds, stop the server."""
+    def close(self, interrupted: bool | None = None) -> None:
+        """Log the newest frame still waiting, keep serving ``linger`` seconds, stop the server.
+
+        Closed because of Ctrl-C (``interrupted``; by default: a KeyboardInterrupt is on its way
+        through the caller, as in a ``finally`` or ``__exit__``), it neither waits for the view
+        nor lingers; Ctrl-C during the linger ends it."""
         if self._closed:
             return
+        if interrupted is None:
+            interrupted = isinstance(sys.exc_info()[1], KeyboardInterrupt)
         self._closed = True
         self._stopping = True
         self._slot.wake()
-        self._thread.join(timeout=30)
-        if self.linger > 0:
-            try:
+        try:
+            self._thread.join(timeout=1.0 if interrupted else 30.0)
+            if self.linger > 0 and not interrupted:
+                self._log(f"situ: live view: lingering {self.linger:g} s for the viewers on {self.url} "
+                          "(Ctrl-C to stop)")
                 time.sleep(self.linger)
-            except KeyboardInterrupt:   # Ctrl-C ends the linger, not the shutdown
-                pass
+        except KeyboardInterrupt:   # Ctrl-C ends the linger (or the wait for the view), not the shutdown
+            pass
         self.server.stop()
         self._log(f"situ: live view: {self.frames} frames shown"
                   + (f", {self.skipped} skipped (a newer frame was waiting)" if self.skipped else "")
@@ -155,8 +163,8 @@ class FoxgloveLiveSink:
     def __enter__(self) -> "FoxgloveLiveSink":
         return self
 
-    def __exit__(self, *exc) -> None:
-        self.close()
+    def __exit__(self, kind, value, tb) -> None:
+        self.close(interrupted=kind is not None and issubclass(kind, KeyboardInterrupt))
 
     # -- the view's thread ------------------------------------------------------------------------
 

@@ -53,6 +53,18 @@ class BagError(ValueError):
     """A bag that cannot be read as a situ recording (wrong kind, topic or message type)."""
 
 
+def record_error(err: rosmsg.MessageError, source: str, frame: int | None):
+    """A record that does not fit the messages (rosmsg.MessageError) as the FrameError of the frame
+    numbered ``frame`` (as `situ run` numbers them: the road line is no frame; None: the road) of
+    ``source``: ``SOURCE: frame 30: field 'vehicles[1].velocities': missing``."""
+    from situ.frame import FrameError
+
+    field = err.field or ""
+    text = str(err)
+    problem = text[len(field) + 2:] if field and text.startswith(field + ": ") else text
+    return FrameError(source, frame, field, problem)
+
+
 # --------------------------------------------------------------------------------------------
 # kinds
 
@@ -360,13 +372,16 @@ def convert_records_to_bag(
     scene_topic: str = SCENE_TOPIC,
     road_topic: str = ROAD_TOPIC,
     start: float = DEFAULT_START,
+    source: str = "<input>",
 ) -> int:
     """Write records (e.g. a JSON-lines scenario) into a new bag as Road and Scene messages;
     returns the number of frames.
 
     Bag time and header stamps are ``start + t`` seconds; a road record is stamped like the frame
-    after it (the reader yields it first) and its topic is latched in a ROS 1 bag. Raises rosmsg.MessageError for a record that does not
-    fit the messages (the partial bag is removed).
+    after it (the reader yields it first) and its topic is latched in a ROS 1 bag. A record that
+    does not fit the messages raises situ.frame.FrameError naming ``source``, the frame (numbered
+    as `situ run` numbers them) and the field (the partial bag is removed), as does a line
+    ``records`` cannot read.
     """
     records = list(records) if not isinstance(records, list) else records
     frames = 0
@@ -382,16 +397,21 @@ def convert_records_to_bag(
             if "road" in record:
                 t = next_t[i] if isinstance(next_t[i], (int, float)) else 0.0
                 ns = rosmsg.seconds_to_ns(start + t)
-                writer.write(road_topic, rosmsg.ROAD, rosmsg.record_to_road(record, flavour, ns), ns, latched=True)
-            else:
-                t = record.get("t")
-                if isinstance(t, bool) or not isinstance(t, (int, float)):
-                    raise rosmsg.MessageError(f"expected a number, got {t!r}", f"record {i}: t")
-                ns = rosmsg.seconds_to_ns(start + t)
                 try:
+                    msg = rosmsg.record_to_road(record, flavour, ns)
+                except rosmsg.MessageError as err:
+                    raise record_error(err, source, None) from None
+                writer.write(road_topic, rosmsg.ROAD, msg, ns, latched=True)
+            else:
+                try:
+                    t = record.get("t") if isinstance(record, Mapping) else None
+                    if isinstance(t, bool) or not isinstance(t, (int, float)):
+                        raise rosmsg.MessageError("missing" if isinstance(record, Mapping) and "t" not in record
+                                                  else f"expected a number, got {t!r}", "t")
+                    ns = rosmsg.seconds_to_ns(start + t)
                     msg = rosmsg.record_to_scene(record, flavour, ns)
                 except rosmsg.MessageError as err:
-                    raise rosmsg.MessageError(str(err), f"record {i}") from err
+                    raise record_error(err, source, frames) from None   # frames: this frame's number
                 writer.write(scene_topic, rosmsg.SCENE, msg, ns)
                 frames += 1
     return frames
