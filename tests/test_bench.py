@@ -7,6 +7,7 @@ import subprocess
 import sys
 
 import pytest
+from processes import alive_in_session
 
 import re
 
@@ -97,23 +98,6 @@ def test_the_attentive_scene_fills_the_driver_view():
     assert len(sparse[-1].driver.entities) < 30
 
 
-def _alive_in_session(sid: int) -> list[str]:
-    """The processes of session `sid` that still run (not zombies): their command lines."""
-    from pathlib import Path
-
-    alive = []
-    for proc in Path("/proc").iterdir():
-        if not proc.name.isdigit():
-            continue
-        try:
-            stat = (proc / "stat").read_text()
-            fields = stat[stat.rindex(")") + 2:].split()
-            if int(fields[3]) == sid and fields[0] != "Z":
-                alive.append((proc / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace"))
-        except (OSError, ValueError):
-            continue
-    return alive
-
 
 def test_an_interrupt_ends_the_vehicle_counts_process(tmp_path):
     """Ctrl-C given to `situ bench` alone (kill -INT): the process assessing a vehicle count ends at
@@ -128,14 +112,14 @@ def test_an_interrupt_ends_the_vehicle_counts_process(tmp_path):
                                 stdout=subprocess.DEVNULL, stderr=err, start_new_session=True)
     try:
         deadline = time.monotonic() + 120
-        while not any("spawn_main" in c for c in _alive_in_session(proc.pid)):
+        while not any("spawn_main" in c for c in alive_in_session(proc.pid)):
             assert proc.poll() is None and time.monotonic() < deadline, (tmp_path / "err.txt").read_text()
             time.sleep(0.1)
         time.sleep(2.0)
         os.kill(proc.pid, signal.SIGINT)
         proc.wait(30)
         deadline = time.monotonic() + 10
-        while (left := _alive_in_session(proc.pid)) and time.monotonic() < deadline:
+        while (left := alive_in_session(proc.pid)) and time.monotonic() < deadline:
             time.sleep(0.1)
     finally:
         try:

@@ -9,6 +9,7 @@ import subprocess
 import sys
 
 import pytest
+from processes import alive_in_session
 
 from situ.bench import WARM_UP
 from situ.bench_e2e import E2EError, bench_e2e, most_vehicles, sumo_records, summary, time_run
@@ -116,23 +117,6 @@ def test_bench_e2e_command(tmp_path):
     assert [r["frames"] for r in data["results"]] == [30, 30] and data["summary"] == run.stdout.strip()
 
 
-def _alive_in_session(sid: int) -> list[str]:
-    """The processes of session `sid` that still run (not zombies): their command lines."""
-    from pathlib import Path
-
-    alive = []
-    for proc in Path("/proc").iterdir():
-        if not proc.name.isdigit():
-            continue
-        try:
-            stat = (proc / "stat").read_text()
-            fields = stat[stat.rindex(")") + 2:].split()
-            if int(fields[3]) == sid and fields[0] != "Z":
-                alive.append((proc / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace"))
-        except (OSError, ValueError):
-            continue
-    return alive
-
 
 def _interrupt_bench(tmp_path, vehicles: str, frames: str, ready) -> tuple[int, str, list[str]]:
     """`situ bench --e2e` in a session of its own; once ready(the session's command lines, whether
@@ -149,14 +133,14 @@ def _interrupt_bench(tmp_path, vehicles: str, frames: str, ready) -> tuple[int, 
     try:
         deadline = time.monotonic() + 300
         seen_run = False
-        while not ready(alive := _alive_in_session(proc.pid), seen_run):
+        while not ready(alive := alive_in_session(proc.pid), seen_run):
             seen_run = seen_run or any("situ.cli run" in c for c in alive)
             assert proc.poll() is None and time.monotonic() < deadline, (tmp_path / "err.txt").read_text()
             time.sleep(0.05)
         time.sleep(1.0)
         os.kill(proc.pid, signal.SIGINT)
         deadline = time.monotonic() + 10       # it takes well under a second; the floor alone took 20 s
-        while (left := _alive_in_session(proc.pid)) and time.monotonic() < deadline:
+        while (left := alive_in_session(proc.pid)) and time.monotonic() < deadline:
             time.sleep(0.1)
     finally:
         try:

@@ -3,6 +3,7 @@
 import copy
 
 import pytest
+from processes import alive_in_session, wait_gone
 
 from situ import FrameError, assess_records
 
@@ -66,32 +67,6 @@ def test_explicit_frame_numbers_cross_recycling(handmade_records):
         plain.feed(frames[18], index=17)
 
 
-def _alive_in_session(sid: int) -> list[str]:
-    """The processes of session `sid` that still run (not zombies): their command lines."""
-    import os
-    from pathlib import Path
-
-    alive = []
-    for proc in Path("/proc").iterdir():
-        if not proc.name.isdigit():
-            continue
-        try:
-            stat = (proc / "stat").read_text()
-            fields = stat[stat.rindex(")") + 2:].split()
-            if int(fields[3]) == sid and fields[0] != "Z":
-                alive.append((proc / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace"))
-        except (OSError, ValueError):
-            continue
-    return alive
-
-
-def _wait_gone(sid: int, timeout: float) -> list[str]:
-    import time
-
-    deadline = time.monotonic() + timeout
-    while (left := _alive_in_session(sid)) and time.monotonic() < deadline:
-        time.sleep(0.1)
-    return left
 
 
 def _interrupt_run(tmp_path, recording, *extra, after_lines: int = 5):
@@ -116,9 +91,9 @@ def _interrupt_run(tmp_path, recording, *extra, after_lines: int = 5):
             time.sleep(0.05)
         os.killpg(proc.pid, signal.SIGINT)
         proc.wait(30)
-        left = _wait_gone(proc.pid, 10)
+        left = wait_gone(proc.pid, 10)
     finally:
-        if proc.poll() is None or _alive_in_session(proc.pid):
+        if proc.poll() is None or alive_in_session(proc.pid):
             try:
                 os.killpg(proc.pid, signal.SIGKILL)
             except ProcessLookupError:
@@ -162,7 +137,7 @@ def _interrupt_parent(tmp_path, argv, ready, group: bool):
         proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=stderr, start_new_session=True)
     try:
         deadline = time.monotonic() + 120
-        while not ready(_alive_in_session(proc.pid)):
+        while not ready(alive_in_session(proc.pid)):
             assert proc.poll() is None and time.monotonic() < deadline, err.read_text()
             time.sleep(0.1)
         time.sleep(1.0)
@@ -171,7 +146,7 @@ def _interrupt_parent(tmp_path, argv, ready, group: bool):
         else:
             os.kill(proc.pid, signal.SIGINT)
         proc.wait(30)
-        left = _wait_gone(proc.pid, 10)
+        left = wait_gone(proc.pid, 10)
     finally:
         try:
             os.killpg(proc.pid, signal.SIGKILL)

@@ -18,6 +18,7 @@ import time
 from pathlib import Path
 
 import pytest
+from processes import alive_in_session
 
 pytest.importorskip("foxglove")
 ws_client = pytest.importorskip("websockets.sync.client")
@@ -263,21 +264,6 @@ def test_ctrl_c_does_not_wait_for_the_linger():
     assert any("lingering 0.2 s" in line and "Ctrl-C to stop" in line for line in logs), logs
 
 
-def _alive_in_session(sid: int) -> list[str]:
-    """The processes of session `sid` that still run (not zombies): their command lines."""
-    alive = []
-    for proc in Path("/proc").iterdir():
-        if not proc.name.isdigit():
-            continue
-        try:
-            stat = (proc / "stat").read_text()
-            fields = stat[stat.rindex(")") + 2:].split()
-            if int(fields[3]) == sid and fields[0] != "Z":
-                alive.append((proc / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace"))
-        except (OSError, ValueError):
-            continue
-    return alive
-
 
 def _signalled(tmp_path: Path, name: str, proc: subprocess.Popen, ready, timeout: float = 30.0):
     """Wait until ready() (the run's progress), Ctrl-C the run's process group as a terminal does,
@@ -296,7 +282,7 @@ def _signalled(tmp_path: Path, name: str, proc: subprocess.Popen, ready, timeout
             pass
         took = time.monotonic() - started
         deadline = time.monotonic() + 10
-        while (left := _alive_in_session(proc.pid)) and time.monotonic() < deadline:
+        while (left := alive_in_session(proc.pid)) and time.monotonic() < deadline:
             time.sleep(0.1)
     finally:
         if proc.poll() is None:

@@ -21,6 +21,7 @@ import time
 from pathlib import Path
 
 import pytest
+from processes import running
 
 from situ import rosmsg
 from situ.config import Config
@@ -522,18 +523,7 @@ def _play(*args: str, timeout: float = 120) -> subprocess.CompletedProcess:
 
 def _assessor_children(pid: int) -> list[int]:
     """The running child processes of `pid` that multiprocessing spawned (the assessors)."""
-    found = []
-    for proc in Path("/proc").iterdir():
-        if not proc.name.isdigit():
-            continue
-        try:
-            stat = (proc / "stat").read_text()
-            fields = stat[stat.rindex(")") + 2:].split()
-            if int(fields[1]) == pid and fields[0] != "Z" and b"spawn_main" in (proc / "cmdline").read_bytes():
-                found.append(int(proc.name))
-        except (OSError, ValueError):
-            continue
-    return found
+    return [child for child, cmd in running(lambda fields, cmd: int(fields[1]) == pid and "spawn_main" in cmd)]
 
 
 @ros
