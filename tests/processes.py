@@ -38,3 +38,16 @@ def wait_gone(sid: int, timeout: float) -> list[str]:
     while (left := alive_in_session(sid)) and time.monotonic() < deadline:
         time.sleep(0.1)
     return left
+
+
+def kill_session(proc) -> None:
+    """SIGKILL whatever is left of the session `proc` leads (started with start_new_session=True)
+    and reap `proc`: the clean-up of a test that signalled it."""
+    import os
+    import signal
+
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    proc.wait(10)

@@ -7,7 +7,7 @@ import subprocess
 import sys
 
 import pytest
-from processes import alive_in_session
+from processes import alive_in_session, kill_session, wait_gone
 
 import re
 
@@ -118,15 +118,9 @@ def test_an_interrupt_ends_the_vehicle_counts_process(tmp_path):
         time.sleep(2.0)
         os.kill(proc.pid, signal.SIGINT)
         proc.wait(30)
-        deadline = time.monotonic() + 10
-        while (left := alive_in_session(proc.pid)) and time.monotonic() < deadline:
-            time.sleep(0.1)
+        left = wait_gone(proc.pid, 10)
     finally:
-        try:
-            os.killpg(proc.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        proc.wait(10)
+        kill_session(proc)
     err = (tmp_path / "err.txt").read_text()
     assert proc.returncode == 130, err
     assert "Traceback" not in err, err

@@ -9,7 +9,7 @@ import subprocess
 import sys
 
 import pytest
-from processes import alive_in_session
+from processes import alive_in_session, kill_session, wait_gone
 
 from situ.bench import WARM_UP
 from situ.bench_e2e import E2EError, bench_e2e, most_vehicles, sumo_records, summary, time_run
@@ -139,15 +139,9 @@ def _interrupt_bench(tmp_path, vehicles: str, frames: str, ready) -> tuple[int, 
             time.sleep(0.05)
         time.sleep(1.0)
         os.kill(proc.pid, signal.SIGINT)
-        deadline = time.monotonic() + 10       # it takes well under a second; the floor alone took 20 s
-        while (left := alive_in_session(proc.pid)) and time.monotonic() < deadline:
-            time.sleep(0.1)
+        left = wait_gone(proc.pid, 10)       # it takes well under a second; the floor alone took 20 s
     finally:
-        try:
-            os.killpg(proc.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        proc.wait(10)
+        kill_session(proc)
     return proc.returncode, (tmp_path / "err.txt").read_text(), left
 
 

@@ -3,7 +3,7 @@
 import copy
 
 import pytest
-from processes import alive_in_session, wait_gone
+from processes import alive_in_session, kill_session, wait_gone
 
 from situ import FrameError, assess_records
 
@@ -93,12 +93,7 @@ def _interrupt_run(tmp_path, recording, *extra, after_lines: int = 5):
         proc.wait(30)
         left = wait_gone(proc.pid, 10)
     finally:
-        if proc.poll() is None or alive_in_session(proc.pid):
-            try:
-                os.killpg(proc.pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-            proc.wait(10)
+        kill_session(proc)
     return proc.returncode, err.read_text(), left
 
 
@@ -148,11 +143,7 @@ def _interrupt_parent(tmp_path, argv, ready, group: bool):
         proc.wait(30)
         left = wait_gone(proc.pid, 10)
     finally:
-        try:
-            os.killpg(proc.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        proc.wait(10)
+        kill_session(proc)
     return proc.returncode, err.read_text(), left
 
 

@@ -18,7 +18,7 @@ import time
 from pathlib import Path
 
 import pytest
-from processes import alive_in_session
+from processes import kill_session, wait_gone
 
 pytest.importorskip("foxglove")
 ws_client = pytest.importorskip("websockets.sync.client")
@@ -281,14 +281,9 @@ def _signalled(tmp_path: Path, name: str, proc: subprocess.Popen, ready, timeout
         except subprocess.TimeoutExpired:
             pass
         took = time.monotonic() - started
-        deadline = time.monotonic() + 10
-        while (left := alive_in_session(proc.pid)) and time.monotonic() < deadline:
-            time.sleep(0.1)
+        left = wait_gone(proc.pid, 10)
     finally:
-        if proc.poll() is None:
-            with contextlib.suppress(ProcessLookupError):
-                os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait(10)
+        kill_session(proc)
     return took, err.read_text(), left
 
 
