@@ -5,7 +5,8 @@
 %         clock/2, at/7, lane_of/4, next/4, first/4, last/4, free/4, gap/3,
 %         lane_change_task/2, candidate/3, possible/3, out_of_reach/3, lag_of/4,
 %         lead_of/4, reach/4, lower_bound/5, upper_bound/5 (tasks/lane_change.lp),
-%         sense/2, entity/2, vehicle/3, rel_lane/4, rel_long/4, left_of/2, ego/1.
+%         sense/2, entity/2, vehicle/3, rel_lane/4, rel_long/4, left_of/2, lateral/2,
+%         ego/1.
 % Output: because/4, detail/6; the history fluents sensed_since(E) (world),
 %         last_lane_change(E) (world), last_fixation(E) (driver), last_look(L)
 %         (driver).
@@ -239,11 +240,18 @@ detail(K, change_lane(L1,L2,Loc), too_short, closing_speed, cms(VA - VE), T) :-
 % ---------------------------------------------------------------------------
 % What a message needs: the lanes of a lane change and its direction, and for a
 % vehicle its type and where it is from the driver's seat (the world's rel_lane
-% and rel_long).
+% and rel_long; on a lane beyond the next one, for which rel_lane has no side:
+% side far_left or far_right, and lanes_over, how many lanes from the ego's).
 detail(K, change_lane(L1,L2,Loc), C, from_lane, L1, T) :- because(K, change_lane(L1,L2,Loc), C, T).
 detail(K, change_lane(L1,L2,Loc), C, to_lane, L2, T)   :- because(K, change_lane(L1,L2,Loc), C, T).
 detail(K, change_lane(L1,L2,Loc), C, direction, left, T)  :- because(K, change_lane(L1,L2,Loc), C, T), left_of(L2, L1).
 detail(K, change_lane(L1,L2,Loc), C, direction, right, T) :- because(K, change_lane(L1,L2,Loc), C, T), left_of(L1, L2).
 detail(K, E, C, type, Type, T)   :- because(K, E, C, T), vehicle(world, E, T), entity(E, Type).
 detail(K, E, C, side, Side, T)   :- because(K, E, C, T), rel_lane(world, E, Side, T).
+% lanes_over(E,N,T): E is N lanes left of the ego's lane (negative: right), counted as the driver sees them.
+lanes_over(E, I - IE, T) :- because(_, E, _, T), lane_of(world, E, L, T), lateral(L, I),
+                            ego(Ego), lane_of(world, Ego, LE, T), lateral(LE, IE).
+detail(K, E, C, side, far_left, T)  :- because(K, E, C, T), lanes_over(E, N, T), N > 1.
+detail(K, E, C, side, far_right, T) :- because(K, E, C, T), lanes_over(E, N, T), N < -1.
+detail(K, E, C, lanes_over, |N|, T) :- because(K, E, C, T), lanes_over(E, N, T), |N| > 1.
 detail(K, E, C, position, D, T)  :- because(K, E, C, T), rel_long(world, E, D, T).
