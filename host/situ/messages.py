@@ -3,14 +3,24 @@
 The templates are the only place where message text lives (a designer edits them; no code
 changes): for a divergence, the first of its causes (by name) with a template `KIND.CAUSE`, else
 `KIND`, else `default`, formatted with the cause's details (tasks/explain.lp, in SI units), the
-element and the kind. Values with a [words] entry (`FIELD.VALUE` or `VALUE`) are replaced by it;
-a capitalised field name ({Type}) capitalises the value; an unknown field shows as "?".
+element and the kind. The value of a field the template names is replaced by its [words] entry
+`FIELD.VALUE` (e.g. side.left), if there is one, else shown as it is: a value is never looked up
+alone, so an id that spells a word key (a car called `side.left`) stays itself, and the element
+(an id, a gap or a lane change) is never looked up at all. A word may name fields itself
+(`side.far_left = {lanes_over} lanes to the left`). A
+capitalised field name ({Type}) capitalises the value; an unknown field shows as "?". Numbers are
+written as the file's [format] says (`decimal`, `thousands`); a format spec may end in `|UNIT` to
+convert the SI value for display (`{speed_now:.0f|km/h}`: m/s to km/h; DISPLAY_UNITS). Control and
+format characters (bidirectional overrides and isolates, zero-width marks) in the values, which come
+from the input, are removed: an id cannot reorder or hide the message's text.
 """
 
 from __future__ import annotations
 
 import configparser
+import re
 import string
+import unicodedata
 from pathlib import Path
 
 from .kb import kb_dir
@@ -25,9 +35,23 @@ def languages() -> list[str]:
     return sorted(p.stem for p in (kb_dir() / "messages").glob("*.ini"))
 
 
+# What a format spec's `|UNIT` converts a value to: the factor from the SI unit the details are in
+# (tasks/explain.lp: seconds, metres, m/s).
+DISPLAY_UNITS = {"km/h": 3.6, "mph": 3600 / 1609.344, "ft": 1 / 0.3048, "ms": 1000.0}
+
+
+def clean(value: str) -> str:
+    """A value from the input as an HMI may show it: without control characters (Unicode Cc) and
+    format characters (Cf: the bidirectional embeddings, overrides and isolates U+202A-U+202E,
+    U+2066-U+2069, the marks U+200E, U+200F, U+061C, zero-width characters)."""
+    return "".join(ch for ch in value if unicodedata.category(ch) not in ("Cc", "Cf"))
+
+
 class _Formatter(string.Formatter):
-    def __init__(self, words: dict[str, str]):
+    def __init__(self, words: dict[str, str], decimal: str = ".", thousands: str = ","):
         self.words = words
+        self.numbers = str.maketrans({".": decimal, ",": thousands})
+        self.localised = (decimal, thousands) != (".", ",")
 
     def get_value(self, key, args, kwargs):
         if isinstance(key, int):
@@ -37,35 +61,63 @@ class _Formatter(string.Formatter):
             return "?"
         val = kwargs[name]
         if isinstance(val, list):     # several values, e.g. both vehicles of a gap
-            return ", ".join(str(self._word(name, v, key)) for v in val)
-        return self._word(name, val, key)
+            return ", ".join(str(self._word(name, v, key, kwargs)) for v in val)
+        return self._word(name, val, key, kwargs)
 
-    def _word(self, name: str, val, key: str):
-        if isinstance(val, str):
-            val = self.words.get(f"{name}.{val}", self.words.get(val, val))
-            if key[:1].isupper():
-                val = val[:1].upper() + val[1:]
+    def _word(self, name: str, val, key: str, fields: dict):
+        word = None
+        if name != "element" and (isinstance(val, str) or (isinstance(val, int) and not isinstance(val, bool))):
+            word = self.words.get(f"{name}.{val}")
+        if word is not None:
+            # a word may name fields (not words of words: one level)
+            val = " ".join(_Plain(self).vformat(word, (), fields).split()) if "{" in word else word
+        elif isinstance(val, str):
+            val = clean(val)
+        if isinstance(val, str) and key[:1].isupper():
+            val = val[:1].upper() + val[1:]
         return val
 
     def format_field(self, value, format_spec):
+        spec, _, unit = format_spec.partition("|")
+        number = isinstance(value, (int, float)) and not isinstance(value, bool)
+        if number and unit in DISPLAY_UNITS:
+            value = value * DISPLAY_UNITS[unit]
         try:
-            return super().format_field(value, format_spec)
+            out = super().format_field(value, spec)
         except (ValueError, TypeError):
             return str(value)
+        return out.translate(self.numbers) if number and self.localised else out
 
 
-def read_templates(path: Path, section: str, error: type[Exception]) -> tuple[dict[str, str], dict[str, str]]:
-    """(the [section] templates, the [words]) of a template file (INI, `=` only, keys as written);
-    a malformed file or a missing section raises `error` naming the file."""
+class _Plain(_Formatter):
+    """The fields of a word: formatted as in a template, without looking up words again."""
+
+    def __init__(self, outer: _Formatter):
+        self.words = {}
+        self.numbers, self.localised = outer.numbers, outer.localised
+
+
+def _parser(path: Path, error: type[Exception]) -> configparser.ConfigParser:
     parser = configparser.ConfigParser(interpolation=None, delimiters=("=",))
     parser.optionxform = str
     try:
         parser.read(path, encoding="utf-8")
     except configparser.Error as err:
         raise error(f"{path}: {err}") from None
+    return parser
+
+
+def read_templates(path: Path, section: str, error: type[Exception]) -> tuple[dict[str, str], dict[str, str]]:
+    """(the [section] templates, the [words]) of a template file (INI, `=` only, keys as written);
+    a malformed file or a missing section raises `error` naming the file."""
+    parser = _parser(path, error)
     if not parser.has_section(section):
         raise error(f"{path}: no [{section}] section")
     return dict(parser.items(section)), (dict(parser.items("words")) if parser.has_section("words") else {})
+
+
+# `|UNIT` at the end of a field's format spec, e.g. {speed_now:.0f|km/h}
+_UNIT_SPEC = re.compile(r"\{[^{}:]*:[^{}|]*\|([^{}]*)\}")
 
 
 class Messages:
@@ -78,7 +130,20 @@ class Messages:
             raise MessageError(f"no message templates for language {language!r} ({self.path}); "
                                f"available: {', '.join(languages()) or 'none'}")
         self.templates, self.words = read_templates(self.path, "messages", MessageError)
-        self._format = _Formatter(self.words)
+        parser = _parser(self.path, MessageError)
+        number = dict(parser.items("format")) if parser.has_section("format") else {}
+        unknown = {k for k in number if k not in ("decimal", "thousands")}
+        if unknown:
+            raise MessageError(f"{self.path}: [format] has no setting {', '.join(sorted(unknown))} "
+                               f"(settings: decimal, thousands)")
+        for key, text in {**self.templates, **self.words}.items():
+            for unit in _UNIT_SPEC.findall(text):
+                if unit not in DISPLAY_UNITS:
+                    raise MessageError(f"{self.path}: {key}: no display unit {unit!r} "
+                                       f"(units: {', '.join(DISPLAY_UNITS)})")
+        self.decimal = number.get("decimal") or "."
+        self.thousands = number.get("thousands") or ","
+        self._format = _Formatter(self.words, self.decimal, self.thousands)
 
     def template(self, kind: str, causes: list[dict]) -> tuple[str | None, dict]:
         for cause in causes:
