@@ -10,6 +10,7 @@ from typing import Any
 import clingo
 
 from .reasoner import Model
+from .terms import id_text
 from .units import metres, score
 
 SymbolType = clingo.SymbolType
@@ -24,8 +25,9 @@ FALSE = clingo.Function("false")
 
 
 def text(symbol: clingo.Symbol) -> str:
-    """A term as the output format (docs/FORMATS.md) writes it: strings bare, e.g. gap(v1,v3),
-    change_lane(-2,-1,gap(v1,v3))."""
+    """A term as the output format (docs/FORMATS.md) writes it: a string alone bare (a vehicle id as
+    it is), a string inside a term bare when it is a plain word and a JSON string otherwise (so the
+    text reads back, situ.terms.parse), e.g. gap(v1,v3), change_lane(-2,-1,gap("v2,v3",v4))."""
     cached = _TEXTS.get(symbol)
     if cached is None:
         if len(_TEXTS) > 50_000:
@@ -34,17 +36,17 @@ def text(symbol: clingo.Symbol) -> str:
     return cached
 
 
-def _text(symbol: clingo.Symbol) -> str:
+def _text(symbol: clingo.Symbol, inner: bool = False) -> str:
     kind = symbol.type
     if kind == SymbolType.String:
-        return symbol.string
+        return id_text(symbol.string) if inner else symbol.string
     if kind == SymbolType.Number:
         return str(symbol.number)
     if kind == SymbolType.Function:
         name, arguments = symbol.name, symbol.arguments
         if not arguments:
             return name
-        args = ",".join(_text(a) for a in arguments)
+        args = ",".join(_text(a, True) for a in arguments)
         return f"{name}({args})" if name else f"({args})"
     return str(symbol)
 
@@ -221,8 +223,9 @@ def _location(loc: clingo.Symbol) -> dict:
 
 
 def element_text(element: clingo.Symbol) -> str:
-    """A divergence element as the output format (docs/FORMATS.md) writes it: a vehicle id, gap(v1,v3),
-    change_lane(-2,-1,gap(v1,v3))."""
+    """A divergence element as the output format (docs/FORMATS.md) writes it: a vehicle id (as it is),
+    gap(v1,v3), change_lane(-2,-1,gap(v1,v3)); an id inside a gap or lane change that is not a plain
+    word as a JSON string: gap("v2,v3",v4)."""
     return text(element)
 
 

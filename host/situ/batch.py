@@ -51,6 +51,8 @@ from collections import Counter
 from pathlib import Path
 from typing import Any, Iterable
 
+from situ import terms
+
 RECORDING_SUFFIXES = (".jsonl", ".ndjson", ".bag", ".mcap", ".db3")
 # The fixed columns; the score levels (<level>_min, <level>_mean) and the divergence kinds
 # (div_<kind>) come from what the KB derives (see summary_columns).
@@ -139,18 +141,19 @@ from situ.sources import read_records  # noqa: E402  (dispatches on the file kin
 
 
 def _location_str(loc: Any, to: Any = None) -> str | None:
-    """A lane-change location as the event spells it: gap(R,F), behind(R), ahead(F), empty(L)."""
+    """A lane-change location as the event spells it: gap(R,F), behind(R), ahead(F), empty(L), ids
+    that are no plain word as JSON strings (docs/FORMATS.md)."""
     if loc is None:
         return None
     if isinstance(loc, str):
         return loc.replace(" ", "")
     kind = loc.get("kind")
     if kind == "gap":
-        return f"gap({loc.get('rear')},{loc.get('front')})"
+        return terms.write(terms.Term("gap", (loc.get("rear"), loc.get("front"))))
     if kind == "behind":
-        return f"behind({loc.get('rear')})"
+        return terms.write(terms.Term("behind", (loc.get("rear"),)))
     if kind == "ahead":
-        return f"ahead({loc.get('front')})"
+        return terms.write(terms.Term("ahead", (loc.get("front"),)))
     if kind == "empty":
         lane = loc.get("lane", to)
         return "empty" if lane is None else f"empty({lane})"

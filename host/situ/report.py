@@ -241,7 +241,7 @@ def road_window(a: dict, ego: dict | None = None) -> tuple[float, float]:
     x0, x1 = cx - VIEW_BEHIND_M, cx + VIEW_AHEAD_M
     aw = a.get("awareness") or {}
     wanted = set(aw.get("relevant") or [])
-    kind, parts = sv.parse_element(aw.get("attention_target"))
+    kind, parts = sv.parse_element(aw.get("attention_target"), set(wpos) | set(dpos))
     if kind in ("vehicle", "gap"):
         wanted.update(parts)
     for vid in sorted(wanted):
@@ -263,7 +263,7 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
     ego_id = ego.get("id") if ego else None
     status = sv.vehicle_status(a)
     target = (a.get("awareness") or {}).get("attention_target")
-    kind, parts = sv.parse_element(target)
+    kind, parts = sv.parse_element(target, set(wpos) | set(dpos))
     x0, x1 = road_window(a, ego)
     # the road: one strip per lane
     w = sv.LANE_WIDTH

@@ -33,6 +33,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable
 
+from . import terms
 from .kb import kb_constants, kb_dir
 from .messages import read_templates
 
@@ -59,29 +60,20 @@ class SagatError(ValueError):
 
 
 def split_query(query: str) -> tuple[str, list[str]]:
-    """A query's text as the assessment writes it (strings bare), e.g. "where(v3)" ->
-    ("where", ["v3"]), "at_most(-2,between(a,b))" -> ("at_most", ["-2", "between(a,b)"])."""
+    """A query's text as the assessment writes it (docs/FORMATS.md: ids bare when plain words, else
+    JSON strings), e.g. "where(v3)" -> ("where", ["v3"]), 'where("v 3")' -> ("where", ["v 3"]),
+    "at_most(-2,between(a,b))" -> ("at_most", ["-2", "between(a,b)"]): string arguments unquoted,
+    the others as their text."""
     query = query.strip()
+    term = terms.try_parse(query)
+    if isinstance(term, terms.Term):
+        return term.name, [a if isinstance(a, str) else terms.write(a) for a in term.args]
+    if isinstance(term, str):
+        return term, []
     open_at = query.find("(")
     if open_at < 0 or not query.endswith(")"):
         return query, []
-    name, inner = query[:open_at], query[open_at + 1:-1]
-    args, depth, current = [], 0, []
-    quoted = False
-    for ch in inner:
-        if ch == '"':
-            quoted = not quoted
-        elif not quoted and ch in "([":
-            depth += 1
-        elif not quoted and ch in ")]":
-            depth -= 1
-        if ch == "," and depth == 0 and not quoted:
-            args.append("".join(current))
-            current = []
-        else:
-            current.append(ch)
-    args.append("".join(current))
-    return name, args
+    return query[:open_at], [query[open_at + 1:-1]]
 
 
 def query_kind(query: str) -> str:

@@ -16,6 +16,8 @@ from __future__ import annotations
 
 from statistics import median
 
+from . import terms
+
 STATUS_COLOURS = {  # RGBA, 0..1
     "known": (0.20, 0.70, 0.25, 1.0),
     "wrong": (1.00, 0.55, 0.00, 1.0),
@@ -93,18 +95,24 @@ def ego_position(assessment: dict, record: dict | None = None) -> dict | None:
     return None
 
 
-def parse_element(element: str | None) -> tuple[str, list[str]]:
+def parse_element(element: str | None, ids=None) -> tuple[str, list[str]]:
     """An attention target / divergence element: ("vehicle", [id]), ("gap", [rear, front]),
-    ("lane_change", [from, to, location]) or ("none", [])."""
-    if not element:
+    ("lane_change", [from, to, location]) or ("none", []). The ids come back as they are (an id
+    written as a JSON string inside the element is unquoted, docs/FORMATS.md); the location is its
+    text as the element writes it. A vehicle's element is its id as it is: an element among `ids`
+    (the frame's vehicle ids, when given) is that vehicle even if it reads as a gap."""
+    if element is None or element == "":
         return "none", []
-    e = str(element).replace(" ", "")
-    if e.startswith("gap(") and e.endswith(")"):
-        return "gap", e[4:-1].split(",")
-    if e.startswith("change_lane(") and e.endswith(")"):
-        inner = e[len("change_lane("):-1]
-        parts = inner.split(",", 2)
-        return "lane_change", parts
+    e = str(element)
+    if ids is not None and e in ids:
+        return "vehicle", [e]
+    term = terms.try_parse(e)
+    if isinstance(term, terms.Term):
+        if term.name == "gap" and len(term.args) == 2:
+            return "gap", [str(a) for a in term.args]
+        if term.name == "change_lane" and len(term.args) == 3:
+            l1, l2, loc = term.args
+            return "lane_change", [str(l1), str(l2), terms.write(loc)]
     return "vehicle", [e]
 
 

@@ -254,7 +254,7 @@ class FoxgloveScene:
                                       0.8, self._colour(colour, 0.22))],
                     metadata=[m.KeyValuePair(key="size", value=str(g.get("size")))]))
         target = aw.get("attention_target")
-        kind, parts = sv.parse_element(target)
+        kind, parts = sv.parse_element(target, set(wpos) | set(dpos))
         box = None
         if kind == "vehicle":
             p = wpos.get(parts[0]) or dpos.get(parts[0])
