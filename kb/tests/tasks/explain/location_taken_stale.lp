@@ -15,8 +15,8 @@
 %   direction left.
 % - s is relevant where the driver believes it (beside, on a lane the ego may change
 %   to): changed_lane_unseen from -2 to -1 at ms(4500), last_fixation = ms(3000);
-%   overlapping (rear 9775 < 10240, front 10225 > 9760); no side: -1 is two lanes from
-%   the ego lane, it has no rel_lane in the world.
+%   overlapping (rear 9775 < 10240, front 10225 > 9760); -1 is two lanes left of the
+%   ego lane (no rel_lane in the world): side far_left, lanes_over 2.
 now(60). step(59,60). clock(60,6000). clock(59,5900).
 lane(-1). lane(-2). lane(-3).
 ego("ego"). entity("ego","car"). dimension("ego",480,190).
@@ -49,4 +49,6 @@ row_first(-1,r("s",sensed),60). row_first(-2,r("s",predicted),60). row_first(-3,
 % must: detail(wrong_lane,"s",changed_lane_unseen,last_fixation,ms(3000),60)
 % must: detail(wrong_lane,"s",changed_lane_unseen,type,"car",60)
 % must: detail(wrong_lane,"s",changed_lane_unseen,position,overlapping,60)
+% must: detail(wrong_lane,"s",changed_lane_unseen,side,far_left,60)
+% must: detail(wrong_lane,"s",changed_lane_unseen,lanes_over,2,60)
 % exact: detail/6
