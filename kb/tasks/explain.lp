@@ -7,7 +7,7 @@
 %         lead_of/4, reach/4, lower_bound/5, upper_bound/5 (tasks/lane_change.lp),
 %         sense/2, entity/2, vehicle/3, rel_lane/4, rel_long/4, left_of/2, lateral/2,
 %         ego/1.
-% Output: because/4, detail/6; the history fluents sensed_since(E) (world),
+% Output: because/4, detail/6, space_vehicle/4; the history fluents sensed_since(E) (world),
 %         last_lane_change(E) (world), last_fixation(E) (driver), last_look(L)
 %         (driver).
 %
@@ -114,8 +114,12 @@ detail(wrong_lane, E, believed_on_other_lane, actual_lane, LW, T) :-
 % phantom_gap gap(A,B): in the world a vehicle X is between A and B: never seen,
 % or it moved in after the driver last looked at it, or seen but believed
 % elsewhere; or A and B are no longer next to each other on one lane at all.
-in_gap(A, B, X, T) :- divergence(phantom_gap, gap(A,B), _, T), gap_lane(driver, gap(A,B), L, T),
+% in_gap(A,B,X,T): X is the vehicle in it an HMI points at (space_vehicle/4, below).
+in_space(world, d(phantom_gap,gap(A,B)), X, T) :- divergence(phantom_gap, gap(A,B), _, T), gap_lane(driver, gap(A,B), L, T),
                       lane_of(world, A, L, T), lane_of(world, B, L, T), next(world, A, X, T), X != B.
+in_space(world, d(phantom_gap,gap(A,B)), Y, T) :- in_space(world, d(phantom_gap,gap(A,B)), X, T),
+                      next(world, X, Y, T), Y != B.
+in_gap(A, B, X, T) :- space_vehicle(world, d(phantom_gap,gap(A,B)), X, T).
 moved_in(X, Ms, T) :- in_gap(_, _, X, T), holds_at(world, last_lane_change(X), lc(_,_,Ms), T),
                       holds_at(driver, last_fixation(X), L0, T), Ms > L0.
 seen_before(X, T) :- in_gap(_, _, X, T), holds_at(driver, perceived(X), true, T).
@@ -171,22 +175,30 @@ detail(K, change_lane(L1,L2,Loc), vehicle_elsewhere, lane, LX, T) :-
 % Not in the view at all: in the driver's view never seen or forgotten, in the world gone.
 because(K, change_lane(L1,L2,Loc), vehicle_absent, T) :- absent(_, K, L1, L2, Loc, _, T).
 detail(K, change_lane(L1,L2,Loc), vehicle_absent, vehicle, X, T) :- absent(_, K, L1, L2, Loc, X, T).
-taken_by(W, K, L1, L2, gap(A,B), X, T) :- taken(W, K, L1, L2, gap(A,B), T), not moved_off(W, K, L1, L2, gap(A,B), T),
-                                          next(W, A, X, T), X != B.
-% behind(B) is the space behind B, ahead(A) the space ahead of A: the vehicle in it is the
-% one directly behind B, directly ahead of A (not the rearmost or frontmost of the lane).
-taken_by(W, K, L1, L2, behind(B), X, T) :- taken(W, K, L1, L2, behind(B), T), not moved_off(W, K, L1, L2, behind(B), T),
-                                           next(W, X, B, T).
-taken_by(W, K, L1, L2, ahead(A), X, T)  :- taken(W, K, L1, L2, ahead(A), T), not moved_off(W, K, L1, L2, ahead(A), T),
-                                           next(W, A, X, T).
-% A lane believed empty that is not: the vehicle on it nearest to the ego car (ties: the
-% smaller id), the one an HMI should point at.
-on_taken_lane(W, K, L1, L2, X, D, T) :- taken(W, K, L1, L2, empty(L2), T), at(W, X, L2, XX, _, _, T),
-                                        ego(E), at(W, E, _, XE, _, _, T), D = |XX - XE|.
-nearer_on_taken_lane(W, K, L1, L2, X, T) :- on_taken_lane(W, K, L1, L2, X, D, T), on_taken_lane(W, K, L1, L2, Y, DY, T),
-                                            (DY, Y) < (D, X).
-taken_by(W, K, L1, L2, empty(L2), X, T) :- on_taken_lane(W, K, L1, L2, X, _, T),
-                                           not nearer_on_taken_lane(W, K, L1, L2, X, T).
+% The vehicles in the location in W: between the two of a gap, behind B (walking back from
+% it), ahead of A (walking on from it), or anywhere on a lane believed empty.
+in_space(W, d(K,change_lane(L1,L2,gap(A,B))), X, T) :- taken(W, K, L1, L2, gap(A,B), T),
+    not moved_off(W, K, L1, L2, gap(A,B), T), next(W, A, X, T), X != B.
+in_space(W, d(K,change_lane(L1,L2,gap(A,B))), Y, T) :- in_space(W, d(K,change_lane(L1,L2,gap(A,B))), X, T),
+    next(W, X, Y, T), Y != B.
+in_space(W, d(K,change_lane(L1,L2,behind(B))), X, T) :- taken(W, K, L1, L2, behind(B), T),
+    not moved_off(W, K, L1, L2, behind(B), T), next(W, X, B, T).
+in_space(W, d(K,change_lane(L1,L2,behind(B))), Y, T) :- in_space(W, d(K,change_lane(L1,L2,behind(B))), X, T),
+    next(W, Y, X, T).
+in_space(W, d(K,change_lane(L1,L2,ahead(A))), X, T) :- taken(W, K, L1, L2, ahead(A), T),
+    not moved_off(W, K, L1, L2, ahead(A), T), next(W, A, X, T).
+in_space(W, d(K,change_lane(L1,L2,ahead(A))), Y, T) :- in_space(W, d(K,change_lane(L1,L2,ahead(A))), X, T),
+    next(W, X, Y, T).
+in_space(W, d(K,change_lane(L1,L2,empty(L2))), X, T) :- taken(W, K, L1, L2, empty(L2), T), at(W, X, L2, _, _, _, T).
+taken_by(W, K, L1, L2, Loc, X, T) :- space_vehicle(W, d(K,change_lane(L1,L2,Loc)), X, T).
+
+%*! space_vehicle(W,D,X,T)
+Of the vehicles in view W in the space of divergence D = d(Kind,Element) (a phantom gap, the location of a lane change), X is the one an HMI points at: the one nearest to where the ego car will be at the lane-change horizon (its constant-speed position, the target the projection prefers), ties: the smaller id.
+*%
+space_distance(W, D, X, |(XX + V * lc_horizon_ms / 1000) - (XE + VE * lc_horizon_ms / 1000)|, T) :-
+    in_space(W, D, X, T), at(W, X, _, XX, _, V, T), ego(E), at(W, E, _, XE, _, VE, T).
+nearer_in_space(W, D, X, T) :- space_distance(W, D, X, DX, T), space_distance(W, D, Y, DY, T), (DY, Y) < (DX, X).
+space_vehicle(W, D, X, T) :- space_distance(W, D, X, _, T), not nearer_in_space(W, D, X, T).
 because(K, change_lane(L1,L2,Loc), location_taken, T) :- taken_by(_, K, L1, L2, Loc, _, T).
 % Neither: the vehicles that bound it are in place but leave no free space there
 % (they touch, or the space lies past the end of the lane) in that view.
