@@ -48,6 +48,8 @@ def clean(value: str) -> str:
 
 
 class _Formatter(string.Formatter):
+    nested = False       # formatting the fields a word names (its words are not expanded again)
+
     def __init__(self, words: dict[str, str], decimal: str = ".", thousands: str = ","):
         self.words = words
         self.numbers = str.maketrans({".": decimal, ",": thousands})
@@ -69,8 +71,9 @@ class _Formatter(string.Formatter):
         if name != "element" and (isinstance(val, str) or (isinstance(val, int) and not isinstance(val, bool))):
             word = self.words.get(f"{name}.{val}")
         if word is not None:
-            # a word may name fields (not words of words: one level)
-            val = " ".join(_Plain(self).vformat(word, (), fields).split()) if "{" in word else word
+            # a word may name fields, whose values have words too (one level: a word of such a
+            # value is not expanded again)
+            val = " ".join(_Nested(self).vformat(word, (), fields).split()) if "{" in word and not self.nested else word
         elif isinstance(val, str):
             val = clean(val)
         if isinstance(val, str) and key[:1].isupper():
@@ -89,12 +92,12 @@ class _Formatter(string.Formatter):
         return out.translate(self.numbers) if number and self.localised else out
 
 
-class _Plain(_Formatter):
-    """The fields of a word: formatted as in a template, without looking up words again."""
+class _Nested(_Formatter):
+    """The fields a word names: formatted as in a template."""
+    nested = True
 
     def __init__(self, outer: _Formatter):
-        self.words = {}
-        self.numbers, self.localised = outer.numbers, outer.localised
+        self.words, self.numbers, self.localised = outer.words, outer.numbers, outer.localised
 
 
 def _parser(path: Path, error: type[Exception]) -> configparser.ConfigParser:
