@@ -25,7 +25,7 @@ def test_explain_a_frame(capsys):
 def test_explain_in_german_and_errors(capsys):
     assert main(["explain", str(HANDMADE), "--frame", "45", "--lang", "de"]) == 0
     assert "hat die Spur gewechselt" in capsys.readouterr().out
-    assert main(["explain", str(HANDMADE), "--frame", "999"]) == 1
+    assert main(["explain", str(HANDMADE), "--frame", "999"]) == 2   # counted before any assessment
     assert "has no frame 999" in capsys.readouterr().err
     assert main(["explain", str(HANDMADE), "--frame", "3", "--lang", "xx"]) == 2
     assert "no message templates for language 'xx'" in capsys.readouterr().err

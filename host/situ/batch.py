@@ -133,7 +133,7 @@ def drive_names(paths: list[Path]) -> list[str]:
     return names
 
 
-from situ.sources import read_records  # noqa: E402  (dispatches on the file kind)
+from situ.sources import EmptyRecording, content_problem, read_records  # noqa: E402  (dispatches on the file kind)
 
 # --------------------------------------------------------------------------- per-frame digest
 
@@ -489,6 +489,8 @@ def assess_drive(
                     d = a.to_dict()
                     out.write(a.to_json() + "\n")
                     digests.append(digest(record, d))
+            if not digests:       # nothing to summarise: the drive failed, it is no take-over
+                raise EmptyRecording(content_problem(path) or f"{path}: an empty recording: no frames")
             rows = summarise(digests)
             os.replace(attempt, final)
         except Exception as err:  # noqa: BLE001 - a failed drive is a row, not a failed study

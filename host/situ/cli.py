@@ -50,7 +50,13 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
 def main(argv: list[str] | None = None) -> int:
     from .isolated import KBError
 
+    from .paths import problem as output_problem
+
     args = parse_args(argv)
+    problem = output_problem(args)   # every command's output paths, one rule, before any work
+    if problem:
+        print(problem, file=sys.stderr)
+        return 2
     try:
         return int(args.func(args) or 0)
     except BrokenPipeError:  # e.g. `situ run ... | head`

@@ -41,6 +41,9 @@ def register(subparsers) -> None:
                         "--sweep retention_ms=4000,8000); the summary gets a row per drive and setting "
                         "(columns setting, c_NAME), the per-frame files go to DIR/drives/<setting>/")
     p.set_defaults(func=run)
+    from situ.paths import DIRECTORY, declare
+
+    declare(p, out=DIRECTORY)
 
 
 def run(args: argparse.Namespace) -> int:

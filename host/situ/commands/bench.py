@@ -28,6 +28,9 @@ def register(sub) -> None:
                               "and the bundled SUMO scenario; p50/p95/p99 per frame, frames/s, the clingo floor, "
                               "and the issue-17 targets")
     p.set_defaults(func=run)
+    from ..paths import FILE, declare
+
+    declare(p, json=FILE)
 
 
 def run(args) -> int:

@@ -103,10 +103,11 @@ def run(args) -> int:
     from ..messages import MessageError
     from ..pipeline import Assessor
     from ..sources import read_records
-    from .run import parse_consts, recording_problem
+    from .run import frame_problem, parse_consts, recording_problem
 
-    problem = recording_problem("situ explain", args.recording)
-    if problem:                   # missing, a directory, a file of assessments: as situ run says it
+    problem = (recording_problem("situ explain", args.recording)
+               or frame_problem("situ explain", args.recording, args.frame))
+    if problem:                   # missing, a directory, a file of assessments, no such frame: as situ run says it
         print(problem, file=sys.stderr)
         return 2
     try:
@@ -114,9 +115,6 @@ def run(args) -> int:
         assessor = Assessor(config=config, source=args.recording)
     except (ValueError, MessageError) as err:
         print(f"situ explain: {err}", file=sys.stderr)
-        return 2
-    if args.frame < 0:
-        print(f"situ explain: --frame {args.frame}: frames are numbered from 0", file=sys.stderr)
         return 2
     found = None
     try:

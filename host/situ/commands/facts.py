@@ -22,6 +22,9 @@ def register(sub) -> None:
                    help="override a KB #const for the frames before N too, as situ run -c does (the carried "
                         "state depends on it); give clingo the same -c (repeatable)")
     p.set_defaults(func=run)
+    from ..paths import FILE, declare
+
+    declare(p, out=FILE)
 
 
 def run(args) -> int:
@@ -30,7 +33,7 @@ def run(args) -> int:
     from ..pipeline import Assessor
     from ..sources import read_records
     from ..sources.bags import BagError
-    from .run import kb_problem, parse_consts, recording_problem
+    from .run import frame_problem, kb_problem, parse_consts, recording_problem
 
     try:
         config = Config(consts=parse_consts(args.const))
@@ -41,12 +44,13 @@ def run(args) -> int:
     if problem:
         print(problem, file=sys.stderr)
         return 2
+    problem = frame_problem("situ facts", args.recording, args.frame)
+    if problem:                   # counted, not assessed: said before any work
+        print(problem, file=sys.stderr)
+        return 2
     messages = kb_problem(config)
     if messages:                  # clingo's own words, first and alone
         print("\n".join(messages), file=sys.stderr)
-        return 2
-    if args.frame < 0:
-        print(f"situ facts: --frame {args.frame}: frames are numbered from 0", file=sys.stderr)
         return 2
     assessor = Assessor(config=config, source=args.recording)
     try:

@@ -27,6 +27,9 @@ def register(subparsers) -> None:
     p.add_argument("--sagat", metavar="SUMMARY.csv",
                    help="add the SAGAT section: the summary of `situ sagat score --out SUMMARY.csv`")
     p.set_defaults(func=run)
+    from situ.paths import FILE, declare
+
+    declare(p, out=FILE)
 
 
 def results_problem(results: str) -> str | None:

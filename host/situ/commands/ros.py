@@ -6,6 +6,8 @@ import argparse
 import os
 import sys
 
+from situ.paths import EITHER, declare
+
 ROS_HINT = (
     "needs ROS 1 (rospy, genpy, std_msgs): on Debian bookworm run `bash .ci/ros.sh` "
     "(apt-get install python3-rospy python3-genpy python3-std-msgs ros-std-msgs python3-roslaunch ...) "
@@ -89,6 +91,7 @@ def register(subparsers) -> None:
     b.add_argument("--scene-topic", default="/situ/scene", metavar="TOPIC")
     b.add_argument("--road-topic", default="/situ/road", metavar="TOPIC")
     b.set_defaults(func=run_bag)
+    declare(b, output=EITHER)
 
 
 def _import_ros() -> bool:

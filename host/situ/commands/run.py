@@ -7,6 +7,7 @@ from pathlib import Path
 
 from ..config import Config
 from ..frame import FrameError
+from ..paths import EITHER, FILE, declare
 
 
 def register(sub) -> None:
@@ -33,6 +34,7 @@ def register(sub) -> None:
                    help="also replace the child process as soon as its resident memory passes MB "
                         "(big scenes intern ~1.2 MB of symbols per frame at 200 vehicles)")
     p.set_defaults(func=run)
+    declare(p, out=FILE, out_bag=EITHER, mcap=FILE)
 
 
 def positive_ms(text: str) -> float:
@@ -94,8 +96,9 @@ def plural(n: int, word: str) -> str:
 
 def recording_problem(command: str, recording: str, outputs=()) -> str | None:
     """Why `recording` cannot be read as an input recording (missing, a directory, a file of
-    assessments, one of the outputs), or None."""
-    from ..sources import ASSESSMENTS, assessments_not_recording, file_kind
+    assessments, one of the outputs, an empty recording, not JSON lines at all), or None. Reads
+    the file up to its first frame; assesses nothing."""
+    from ..sources import ASSESSMENTS, assessments_not_recording, content_problem, file_kind
 
     path = Path(recording)
     if not path.exists():
@@ -109,6 +112,26 @@ def recording_problem(command: str, recording: str, outputs=()) -> str | None:
             return f"{command}: the output {out} is the recording itself; writing it would destroy the input"
     if file_kind(path) == ASSESSMENTS:
         return assessments_not_recording(command, recording)
+    empty = content_problem(path)      # read up to the first frame, not assessed
+    if empty:
+        return f"{command}: {empty}"
+    return None
+
+
+def frame_problem(command: str, recording: str, frame: int) -> str | None:
+    """Why `recording` has no frame number `frame` (negative, or past its last frame: counted by
+    reading it, not assessing it), or None."""
+    from ..sources import frame_count
+    from ..sources.bags import BagError
+
+    if frame < 0:
+        return f"{command}: --frame {frame}: frames are numbered from 0"
+    try:
+        frames = frame_count(recording)
+    except (OSError, BagError) as err:
+        return f"{command}: {err}"
+    if frame >= frames:
+        return f"{command}: {recording} has no frame {frame} (it has {frames}, numbered from 0)"
     return None
 
 

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from situ.paths import FILE, INPUT, declare
+
 
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("inputs", nargs="+", metavar="RECORDING",
@@ -37,6 +39,7 @@ def register(subparsers) -> None:
     plan.add_argument("--lang", default="en", help="language of the questions (default en)")
     plan.add_argument("--out", required=True, metavar="SHEET.csv", help="the query sheet")
     plan.set_defaults(func=run_plan)
+    declare(plan, out=FILE)
 
     score = sub.add_parser(
         "score", help="score participants' answers against the truth and situ's prediction",
@@ -53,6 +56,7 @@ def register(subparsers) -> None:
     score.add_argument("--report", metavar="REPORT.html",
                        help="also write an HTML page with the summary and its plots (situ.sagat_report)")
     score.set_defaults(func=run_score)
+    declare(score, out=FILE, freezes=FILE, report=FILE, answers=INPUT)
 
     fit = sub.add_parser(
         "fit", help="the KB constants that best predict the answers (grid search on Dask)",
@@ -64,6 +68,7 @@ def register(subparsers) -> None:
                      help="values of a KB #const to try, e.g. --grid retention_ms=2000,4000,8000 (repeatable)")
     fit.add_argument("--out", metavar="FIT.csv", help="every grid point's agreement and kappa, per participant")
     fit.set_defaults(func=run_fit)
+    declare(fit, out=FILE, answers=INPUT)
 
 
 def _consts(args, command: str):

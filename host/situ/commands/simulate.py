@@ -56,6 +56,9 @@ def register(sub) -> None:
 
     add_live_arguments(p)   # --live, --host, --port, --linger, --realtime: the drive in Foxglove as it runs
     p.set_defaults(func=run)
+    from ..paths import FILE, declare
+
+    declare(p, record=FILE, out=FILE)
 
 
 def _dump(record: dict) -> str:

@@ -70,6 +70,77 @@ def file_kind(path: str | Path, lines: int = 5) -> str | None:
     return None
 
 
+class EmptyRecording(ValueError):
+    """A recording with no frame to assess (an empty file, or a road line only)."""
+
+
+def _is_bag(path: Path) -> bool:
+    return path.name.lower().endswith((".bag", ".mcap", ".db3")) or (path.is_dir() and (path / "metadata.yaml").exists())
+
+
+def _raw_records(path: Path) -> Iterator[dict]:
+    """The records as stored, not projected onto a map (what content_problem looks at)."""
+    if _is_bag(path):
+        from .bags import read_bag_records
+        return read_bag_records(path)
+    return read_jsonl_records(path)
+
+
+def content_problem(path: str | Path) -> str | None:
+    """Why the recording at `path` has no frame to assess, found by reading (not assessing) it up
+    to its first frame: "an empty recording" (no frames: nothing, or a road line only), or "not a
+    JSON-lines recording" (no line of it is a JSON object); else None. A frame need not be valid
+    here: the assessment names the frame and the field of a bad one. A file that cannot be read
+    at all (a broken bag) is left to the command that reads it (None)."""
+    p = Path(path)
+    road = False
+    unreadable = None
+    records = iter(_raw_records(p))
+    try:
+        while True:
+            try:
+                record = next(records)
+            except StopIteration:
+                break
+            except FrameError as err:      # a line that is not a JSON object: look on
+                unreadable = unreadable or err
+                continue
+            if is_road_record(record):
+                road = True
+                continue
+            return None                    # a frame (valid or not)
+    except Exception:                      # noqa: BLE001 - unreadable: the reader says why later
+        return None
+    finally:
+        close = getattr(records, "close", None)
+        if close is not None:
+            close()
+    if unreadable is not None and not road:
+        return (f"{path} is not a JSON-lines recording (docs/FORMATS.md): no line holds a JSON object "
+                f"({unreadable.source}: {unreadable.problem})")
+    if road:
+        return f"{path}: an empty recording: a road line and no frames"
+    return f"{path}: an empty recording: no frames"
+
+
+def frame_count(path: str | Path) -> int:
+    """The frames of a recording (lines that stand for a frame, readable or not), counted without
+    assessing them."""
+    count = 0
+    records = iter(_raw_records(Path(path)))
+    while True:
+        try:
+            record = next(records)
+        except StopIteration:
+            return count
+        except FrameError as err:
+            if err.frame is not None:
+                count += 1
+            continue
+        if not is_road_record(record):
+            count += 1
+
+
 def assessments_not_recording(command: str, path: str | Path) -> str:
     """What a command that reads input frames says when given a file of assessments."""
     return (f"{command}: {path} holds assessments (the output of situ run / situ simulate --out), not input "
