@@ -17,7 +17,8 @@ what the KB must derive from it:
 The fixture is solved with the KB as the host solves (clingo-dl, domain
 heuristic, first model) and checked against every atom of the model (not only
 the shown ones). A comment line that looks like a directive but is not one
-(`% Must:`, `% mustnot:`, a term that does not parse, ...) is an error naming
+(`% Must:`, `% mustnot:`, a term that does not parse, `% must_not gap(...)` without its colon,
+...) is an error naming
 the file and line, as are fixture facts of a predicate the KB does not know
 (neither #defined nor in the head of a KB rule) and a `% const:` that names no
 #const of the KB.
@@ -325,6 +326,25 @@ def _facts(fixture: Fixture) -> None:
         fixture.errors.extend(relative_messages(messages) or [f"{fixture.name}: parsing failed"])
 
 
+# `%`, a word (or `must not`), a space, the rest: a directive whose colon is missing, when the word
+# is close to a keyword and the rest is that directive's body (prose such as `% must speed up a
+# little` is not: its rest does not parse)
+_BARE = re.compile(r"^%\s*([A-Za-z][A-Za-z_-]*(?: not)?)\s+(\S.*)$")
+
+
+def _without_colon(fixture: Fixture, number: int, line: str) -> str | None:
+    """The directive `line` would be with its colon (`% must_not: gap(...)`), or None."""
+    m = _BARE.match(line)
+    if not m:
+        return None
+    keyword = close_keyword(m.group(1))
+    if keyword is None:
+        return None
+    trial = Fixture(fixture.path, fixture.name)
+    _directive(trial, number, keyword, m.group(2).strip())
+    return None if trial.errors else f"% {keyword}: {m.group(2).strip()}"
+
+
 def parse_fixture(path: str | os.PathLike) -> Fixture:
     """A fixture file: its program and its directives (malformed ones in .errors, with file:line)."""
     path = Path(path)
@@ -344,6 +364,12 @@ def parse_fixture(path: str | os.PathLike) -> Fixture:
                 fixture.errors.append(f"{fixture.where(number)}: not a directive: {line!r}; did you mean "
                                       f"`% {keyword}:`? (directives: {', '.join(KEYWORDS)}, lower case, "
                                       f"the colon right after the keyword)")
+            continue
+        bare = _without_colon(fixture, number, line)
+        if bare:
+            fixture.errors.append(f"{fixture.where(number)}: not a directive (no colon): {line!r}; did you mean "
+                                  f"`{bare}`? (directives: {', '.join(KEYWORDS)}, lower case, the colon right "
+                                  f"after the keyword)")
     exact = {(name, arity) for name, arity, _ in fixture.exact}
     for expectation in fixture.must:
         if expectation.wild and expectation.signature in exact:

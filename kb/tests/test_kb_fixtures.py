@@ -183,6 +183,31 @@ def test_prose_is_no_directive(tmp_path, line):
     assert fx.errors == [] and len(fx.must) == 1
 
 
+@pytest.mark.parametrize("line,meant", [
+    ("% mustnot r(1)", "% must_not: r(1)"), ("% must r(7)", "% must: r(7)"), ("% must foo", "% must: foo"),
+    ("% must_not pair(1,_)", "% must_not: pair(1,_)"), ("% must not r(1)", "% must_not: r(1)"),
+    ("% Must r(7)", "% must: r(7)"), ("%must r(7)", "% must: r(7)"), ("% exact pair/2", "% exact: pair/2"),
+    ("% const limit=3", "% const: limit=3"), ("% dl x = 7", "% dl: x = 7"),
+])
+def test_a_directive_without_its_colon_is_an_error_with_did_you_mean(tmp_path, line, meant):
+    """Silently ignored, `% mustnot r(1)` would leave the fixture requiring less than it says."""
+    kb = small_kb(tmp_path)
+    fx = fixture(tmp_path, FACTS + "% must: r(7)\n" + line + "\n")
+    assert fx.errors == [f"{fx.name}:5: not a directive (no colon): {line!r}; did you mean `{meant}`? "
+                         f"(directives: must, must_not, dl, const, exact, lower case, the colon right after "
+                         f"the keyword)"]
+    assert kbtest.check(fx, kb) == fx.errors
+
+
+@pytest.mark.parametrize("line", [
+    "% must speed up a little to be a safe headway ahead of b.", "% must be seen first", "% exact match of gaps",
+    "% const values come from the paper", "% did x = 7 happen", "% a must r(1)", "% mustard r(1)",
+])
+def test_prose_that_starts_like_a_directive_is_none(tmp_path, line):
+    fx = fixture(tmp_path, FACTS + "% must: r(7)\n" + line + "\n")
+    assert fx.errors == [] and len(fx.must) == 1
+
+
 def test_facts_of_unknown_predicates_fail(tmp_path):
     kb = small_kb(tmp_path)
     fx = fixture(tmp_path, "p(7).\nqq(1,2).\npair(5,6).\np(1;2).\nr(1,2).\n% must: r(7)\n")
