@@ -7,6 +7,7 @@ against the reference line keeps the road's positive lane ids, with left, right 
 from __future__ import annotations
 
 import json
+import re
 import os
 import math
 import shutil
@@ -432,3 +433,24 @@ def test_the_report_draws_the_real_road_shape(tmp_path, split):
     assert len(ax.lines) == len(on_map["outline"]) and len(ax.patches) == 3   # the lanes; a, b and the ego
     # a recording in road coordinates has no map view
     assert report.map_of_recording(ROOT / "fixtures" / "handmade_takeover.jsonl") is None
+
+
+def test_situ_simulate_on_a_map_says_why_it_stops_and_does_not_warn_about_its_own_traffic(tmp_path):
+    """highway_merge's main route is shorter than 30 s of driving: the run ends when the ego car
+    reaches its end, and says so. Its own vehicles' lanes are the map's (SUMO's lane is the lane of a
+    vehicle's front, the record's position its centre): no `lane ... given` warning."""
+    pytest.importorskip("libsumo")
+    record = tmp_path / "sim.jsonl"
+    sim = subprocess.run([sys.executable, "-m", "situ.cli", "simulate", "--map", str(MERGE), "--duration", "30",
+                          "--rate", "5", "--record", str(record), "--no-assess"],
+                         capture_output=True, text=True, cwd=ROOT, timeout=600)
+    assert sim.returncode == 0, sim.stderr
+    frames = [json.loads(x) for x in record.read_text().splitlines()][1:]
+    last = frames[-1]["t"]
+    assert last < 30 - 1
+    [stop] = [line for line in sim.stderr.splitlines() if line.startswith("situ simulate: stopped at ")]
+    m = re.fullmatch(r"situ simulate: stopped at ([\d.]+) s of 30 s: the ego car reached the end of the map's main route",
+                     stop)
+    assert m and last - 0.05 <= float(m.group(1)) < last + 1 / 5      # after the last recorded frame (5 Hz)
+    assert [line for line in sim.stderr.splitlines() if "given" in line] == []
+    assert all("lane" not in v for f in frames for v in f["vehicles"]) and "current_lane" not in frames[0]["ego"]

@@ -208,6 +208,9 @@ def run(args) -> int:
           f"({sim_t / wall if wall > 0 else float('inf'):.2f}x real time); {events or 'no take-over'}"
           + (f"; {plural(skipped, 'bad frame')} skipped" if skipped else ""),
           file=sys.stderr)
+    if log.stopped is not None:
+        print(f"situ simulate: stopped at {log.stopped:.1f} s of {args.duration:g} s: {log.stop_reason}",
+              file=sys.stderr)
     return 0
 
 

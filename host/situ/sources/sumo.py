@@ -121,6 +121,8 @@ class SimulationLog:
     lane_change_to: int | None = None
     collisions: int = 0  # vehicles SUMO reported colliding (summed over steps)
     fixations: list = field(default_factory=list)
+    stopped: float | None = None   # the simulated time the run ended before its duration, and why
+    stop_reason: str | None = None
 
 
 class SumoSimulation:
@@ -215,7 +217,15 @@ class SumoSimulation:
                 if c.ego_id not in results:
                     if self.log.tor is None and step * c.step_length < 1.0:
                         continue  # not yet inserted
-                    break  # the ego has left the road
+                    # the ego has left the road: at the end of its route, or removed by SUMO
+                    self.log.stopped = round((step - 1) * c.step_length, 6)
+                    if c.ego_id in ls.simulation.getArrivedIDList():
+                        where = ("the end of the map's main route" if self.scenario is not None
+                                 else "the end of the road")
+                        self.log.stop_reason = f"the ego car reached {where}"
+                    else:
+                        self.log.stop_reason = "SUMO removed the ego car (a teleport or a collision)"
+                    break
                 states = {vid: self._state(vid, res, static[vid], tc) for vid, res in results.items()}
                 ego = states.pop(c.ego_id)
                 if start_lane is None:
@@ -346,7 +356,14 @@ class SumoSimulation:
                 "fixation_probability": r(p),
                 "fixation_time": int(ms),
             })
-        return {
+        on_map = self.scenario is not None
+        if on_map:
+            # SUMO's lane is the lane of a vehicle's front, the record's position its centre: at a
+            # merge they differ for half a vehicle length, and the map's projection would find the
+            # simulator at odds with itself. On a map the lanes are the map's (docs/FORMATS.md).
+            for v in vehicles:
+                del v["lane"]
+        frame = {
             "t": r(t),
             "ego": {
                 "ID": self.config.ego_id, "type": ego["type"],
@@ -370,6 +387,9 @@ class SumoSimulation:
             "audio_signal": bool(audio),
             "gaze": {"origin": vec(*gaze.origin), "direction": vec(*gaze.direction)},
         }
+        if on_map:
+            del frame["ego"]["current_lane"]
+        return frame
 
 
 def simulate_records(**kwargs) -> Iterator[dict]:
