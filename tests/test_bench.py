@@ -39,7 +39,7 @@ def assert_every_target_is_judged(text: str, count: int) -> list[str]:
     """Beside each target of the summary: "met" or "not met"; the verdicts in order."""
     targets = re.findall(r"target [<>]=[^:;)]*: (met|not met)[;)]", text)
     assert len(targets) == text.count("target ") == count, text
-    assert re.search(rf"^targets: {targets.count('met')} of {count} met$", text, flags=re.M), text
+    assert re.search(rf"^targets: {targets.count('met')} of {count} met — measured: .+, against: .+$", text.splitlines()[-1]), text
     return targets
 
 

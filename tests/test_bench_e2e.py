@@ -24,7 +24,7 @@ def verdicts(text: str, count: int) -> list[str]:
     """Beside each target of the summary: "met" or "not met"; the verdicts in order."""
     found = re.findall(r"target [<>]=[^:;)]*: (met|not met)\)", text)
     assert len(found) == text.count("target ") == count, text
-    assert re.search(rf"^targets: {found.count('met')} of {count} met$", text, flags=re.M), text
+    assert re.search(rf"^targets: {found.count('met')} of {count} met — measured: .+, against: .+$", text.splitlines()[-1]), text
     return found
 
 
@@ -111,7 +111,7 @@ def test_bench_e2e_command(tmp_path):
     run = subprocess.run([sys.executable, "-m", "situ.cli", "bench", "--e2e", "--vehicles", "20", "--frames", "30",
                           "--json", str(out)], capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stderr
-    assert re.search(r"^targets: [0-2] of 2 met$", run.stdout, flags=re.M), run.stdout
+    assert re.search(r"^targets: [0-2] of 2 met — measured: .+, against: .+$", run.stdout, flags=re.M), run.stdout
     assert "attentive driver, 20 vehicles: 30 frames in " in run.stderr
     data = json.loads(out.read_text())
     assert [r["frames"] for r in data["results"]] == [30, 30] and data["summary"] == run.stdout.strip()

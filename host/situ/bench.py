@@ -329,10 +329,12 @@ class Verdicts:
         self.met.append(met(name, value))
         return target_text(name, value, unit)
 
-    def last_line(self, no_targets: str) -> str:
+    def last_line(self, no_targets: str, measured: str = "", against: str = "") -> str:
+        """The summary's last line: the targets met, then what was measured against what."""
+        what = f" — measured: {measured}, against: {against}" if measured else ""
         if self.met:
-            return f"targets: {sum(self.met)} of {len(self.met)} met"
-        return f"no targets for these vehicle counts: {no_targets}"
+            return f"targets: {sum(self.met)} of {len(self.met)} met{what}"
+        return f"no targets for these vehicle counts: {no_targets}{what}"
 
 
 def shown(name: str, value: float, decimals: int = 0) -> str:
@@ -370,5 +372,13 @@ def summary(results: list[dict]) -> str:
             lines.append(f"{n} vehicles: grounding and solving alone take {by[n]['reasoner_ms']:.1f} ms: at most "
                          f"{1000 / by[n]['reasoner_ms']:.0f} frames/s with no host work at all "
                          f"(see benchmarks/grounding_floor.py)")
-    lines.append(target.last_line("the targets are for 20 and 200 vehicles (situ bench --vehicles 20 200)"))
+    sizes = ", ".join(str(r["vehicles"]) for r in results)
+    against = "the targets of situ.bench.TARGETS"
+    if any("baseline_median_ms" in r for r in results):
+        against += ", the straightforward baseline (a new program text per frame)"
+    if any(r.get("cli_median_ms") is not None for r in results):
+        against += " and clingo's command line on the same frame programs"
+    lines.append(target.last_line("the targets are for 20 and 200 vehicles (situ bench --vehicles 20 200)",
+                                  f"situ's time per frame at {sizes} vehicles (one core, a fresh process per size)",
+                                  against))
     return "\n".join(lines)

@@ -198,6 +198,10 @@ def summary(results: list[dict]) -> str:
         fixed = results[0]["fixed_ms"]
         lines.append(f"grounding and solving the KB with no facts at all: {fixed:.1f} ms, so at most "
                      f"{1000 / fixed:.0f} frames/s for any design that grounds the whole KB once per frame")
+    scenes = ", ".join(r["scene"] for r in results)
     lines.append(target.last_line("the targets are for the attentive driver at 20 and 200 vehicles "
-                                  "(situ bench --e2e --vehicles 20 200)"))
+                                  "(situ bench --e2e --vehicles 20 200)",
+                                  f"`situ run` end to end, a subprocess per recording ({scenes})",
+                                  "the targets of situ.bench.TARGETS and each scene's floor (clingo's load, "
+                                  "ground and solve alone)"))
     return "\n".join(lines)

@@ -48,7 +48,9 @@ def run(args) -> int:
         base = 1000 if 1000 in result["rss_mb"] else min(result["rss_mb"])   # shorter soaks: the first checkpoint
         print(f"soak: {result['frames']} frames in {result['seconds']:.0f} s; peak RSS at the end "
               f"{result['rss_mb'][result['frames']]:.1f} MB vs {result['rss_mb'][base]:.1f} MB after {base:,} frames: "
-              f"{100 * result['growth']:+.1f}% ({target_text('soak_growth', 100 * result['growth'], '%')})")
+              f"{100 * result['growth']:+.1f}% ({target_text('soak_growth', 100 * result['growth'], '%')}) — measured: "
+              f"the peak RSS of situ's process and its assessor's over {result['frames']:,} frames, against the "
+              f"RSS after {base:,} frames and the target of situ.bench.TARGETS")
         if args.json:
             with open(args.json, "w", encoding="utf-8") as f:
                 json.dump(result, f, indent=2)
@@ -64,10 +66,12 @@ def run(args) -> int:
 
         proj = bench_projection(vehicles=200, frames=min(frames, 200), repeats=3)
         ms = proj["median_s"] * 1000
-        text += (f"\nmap projection (fixtures/maps/highway_merge_split.xodr): {ms:.3f} ms per frame at 200 vehicles, "
-                 f"median of {proj['repeats']} runs (target <= 1 ms: {'met' if ms <= 1.0 else 'not met'})")
+        projection = (f"map projection (fixtures/maps/highway_merge_split.xodr): {ms:.3f} ms per frame at 200 "
+                      f"vehicles, median of {proj['repeats']} runs (target <= 1 ms: {'met' if ms <= 1.0 else 'not met'})")
     except ImportError as err:      # sumolib is in the `sim` extra
-        text += f"\nmap projection: not measured ({err})"
+        projection = f"map projection: not measured ({err})"
+    *figures, last = text.split("\n")
+    text = "\n".join([*figures, projection, last])   # the last line says what was measured against what
     print(text)
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:

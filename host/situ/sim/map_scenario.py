@@ -15,6 +15,7 @@ OpenDRIVE lane ids of the road each vehicle is on; the road line names the map.
 from __future__ import annotations
 
 import hashlib
+import os
 from pathlib import Path
 
 from ..maps import RoadNetwork, load_network, network_file
@@ -133,7 +134,7 @@ class MapScenario:
         path = self.net_file.parent / f"traffic-{digest}" / ROUTE_FILE
         if not path.exists():
             path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_suffix(".tmp")
+            tmp = path.with_suffix(f".{os.getpid()}.tmp")    # its own per process: two runs may write at once
             tmp.write_text(text)
             tmp.replace(path)
         return path
