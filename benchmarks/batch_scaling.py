@@ -33,6 +33,9 @@ def main(argv: list[str] | None = None) -> int:
         inputs = args.inputs or [str(q) for q in write_study(tmp, args.drives, duration=args.duration)]
         print(f"{len(inputs)} recordings; worker counts {counts}", flush=True)
         result = bench_scaling(inputs, workers=counts, repeat=args.repeat)
+    runs = result["runs"]
+    print(f"measured: the wall time of a batch of {len(inputs)} recordings on {runs[-1]['workers']} local workers, "
+          f"against {runs[0]['workers']}: {result['speedup']:.2f}x (best of {args.repeat} alternations)")
     if args.min_speedup is not None and result["speedup"] < args.min_speedup:
         print(f"speed-up {result['speedup']:.2f}x is below {args.min_speedup}x", file=sys.stderr)
         return 1

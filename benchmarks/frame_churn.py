@@ -65,6 +65,7 @@ def main() -> None:
         new, total = sum((r[2] for r in rows), Counter()), sum((r[3] for r in rows), Counter())
         for name, count in total.most_common(args.top):
             print(f"      {name:20s} {count / len(rows):7.0f} atoms per frame, {100 * new[name] / count:3.0f}% new")
+    print("measured: the atoms of each frame's answer set, against the previous frame's (the share that is new)")
 
 
 if __name__ == "__main__":

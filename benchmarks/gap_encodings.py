@@ -61,6 +61,8 @@ def main() -> None:
         base.setdefault("c", c), base.setdefault("t", t)
         print(f"{n:4d} vehicles: chain walk {c:8.2f} ms ({c / base['c']:5.1f}x)   "
               f"triples {t:8.2f} ms ({t / base['t']:6.1f}x)")
+    print(f"measured: grounding the gaps with the KB's chain walk (kb/domain/gaps.lp), against the naive "
+          f"triples encoding; each x against its own time at {args.vehicles[0]} vehicles")
 
 
 if __name__ == "__main__":

@@ -185,6 +185,8 @@ def main() -> None:
     print("5. the ceiling with no host work at all (make + ground + solve of one frame):")
     for vehicles, fps in ceilings.items():
         print(f"   {vehicles:3d} vehicles: {fps:6.1f} frames/s")
+    print("measured: grounding and solving the KB on one frame's facts, against the KB with no facts (the fixed "
+          "cost), trivial rules and frames grounded K at a time")
 
 
 if __name__ == "__main__":

@@ -99,6 +99,8 @@ def main() -> None:
         print(f"{n:4d} vehicles: {min(left_out)}-{max(left_out)} of {total} statements cannot fire on these "
               f"{len(left_out)} frames; whole KB {w:6.1f} ms, without them {l:6.1f} ms ({w / l:.2f}x), "
               "same shown atoms")
+    print("measured: grounding the whole KB per frame, against the KB without the statements that cannot fire "
+          "on these frames")
 
 
 if __name__ == "__main__":

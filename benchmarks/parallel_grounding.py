@@ -93,6 +93,8 @@ def main() -> None:
               f"{med['grounding alone']:.1f} + drain {med['drain alone']:.1f} ms = {overlap:.1f} ms one after "
               f"the other, {med['grounding beside a drain']:.1f} ms side by side "
               f"({overlap / med['grounding beside a drain']:.2f}x)")
+    print("measured: two groundings, and a grounding beside a model's drain, side by side in threads, against "
+          "one after the other")
 
 
 if __name__ == "__main__":

@@ -86,6 +86,8 @@ def main() -> None:
     print(f"the {args.top} most expensive rules:")
     for cost, place, text in sorted(costs, reverse=True)[:args.top]:
         print(f"  {cost:6.2f} ms  {place:28s} {text[:110]}")
+    print("measured: grounding each rule alone on the answer set's atoms, against the theory definitions alone "
+          "(its cost is the difference)")
 
 
 if __name__ == "__main__":

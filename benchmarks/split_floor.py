@@ -217,6 +217,8 @@ def main() -> None:
         print(f"     two processes: carry beside output {ms['pipelined']:6.1f} ({ms['whole'] / ms['pipelined']:.2f}x "
               f"the whole KB), balanced {ms['balanced']:6.1f} ({ms['whole'] / ms['balanced']:.2f}x)  "
               f"= at most {1000 / min(ms['pipelined'], ms['balanced']):.0f} frames/s with no host work")
+    print("measured: ms per frame of the KB split into a carry and an output stage, in one process and in two, "
+          "against the whole KB in one process")
 
 
 if __name__ == "__main__":
