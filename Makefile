@@ -1,4 +1,4 @@
-# situ: the two commands a newcomer needs are `make run` and `make test`.
+# situ: the two commands a newcomer needs are `make run` and `make test` (`make check`: the fast tier).
 PYTHON_FOR_VENV ?= /usr/bin/python3
 # make -C situ run > out.jsonl: no "Entering directory" lines on standard output
 MAKEFLAGS += --no-print-directory
@@ -7,7 +7,11 @@ BIN := $(VENV)/bin
 SCENARIO ?= fixtures/default.jsonl
 EXTRAS ?= test,ros,sim,studies
 
-.PHONY: run test bench fixtures venv clean mutation
+.PHONY: run test check bench fixtures venv clean mutation
+# Both tiers run on TEST_WORKERS cores (pytest-xdist); the tests of one module that share a ROS
+# master or a cluster stay on one worker (@pytest.mark.xdist_group, --dist loadgroup).
+TEST_WORKERS ?= 2
+PYTEST_PARALLEL := -n $(TEST_WORKERS) --dist loadgroup
 
 # The venv sees Debian's site-packages, so ROS 1 from Debian (rospy, rosbag) is importable.
 # Silent, and everything it prints goes to standard error: `make run > out.jsonl` is JSON lines only.
@@ -23,8 +27,13 @@ venv: $(BIN)/situ
 run: $(BIN)/situ
 	@$(BIN)/situ run $(SCENARIO)
 
+# The complete suite (CI runs it).
 test: $(BIN)/situ
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q $(PYTEST_PARALLEL)
+
+# The fast tier, after each edit: the KB's fixtures and the unit tests (not the tests marked slow).
+check: $(BIN)/situ
+	$(BIN)/python -m pytest -q $(PYTEST_PARALLEL) -m "not slow"
 
 bench: $(BIN)/situ
 	$(BIN)/situ bench

@@ -236,11 +236,15 @@ def run(args) -> int:
         return 2
     found = None
     try:
-        for record in read_records(args.recording):
-            result = assessor.feed(record)
-            if result is not None and result.frame == args.frame:
-                found = result
-                break
+        from ..progress import Progress
+
+        with Progress(f"situ explain: up to frame {args.frame}", args.frame + 1) as progress:
+            for record in read_records(args.recording):
+                result = assessor.feed(record)
+                progress.update(assessor.frames_seen)
+                if result is not None and result.frame == args.frame:
+                    found = result
+                    break
     except FrameError as err:
         print(f"situ explain: bad input: {err}", file=sys.stderr)
         return 1

@@ -54,14 +54,18 @@ def run(args) -> int:
         return 2
     assessor = Assessor(config=config, source=args.recording)
     try:
-        for record in read_records(args.recording):
-            result = assessor.feed(record)
-            if result is not None and result.frame == args.frame:
-                break
-        else:
-            print(f"situ facts: {args.recording} has no frame {args.frame} "
-                  f"(it has {assessor.frames_seen}, numbered from 0)", file=sys.stderr)
-            return 1
+        from ..progress import Progress
+
+        with Progress(f"situ facts: up to frame {args.frame}", args.frame + 1) as progress:
+            for record in read_records(args.recording):
+                result = assessor.feed(record)
+                progress.update(assessor.frames_seen)
+                if result is not None and result.frame == args.frame:
+                    break
+            else:
+                print(f"situ facts: {args.recording} has no frame {args.frame} "
+                      f"(it has {assessor.frames_seen}, numbered from 0)", file=sys.stderr)
+                return 1
     except FrameError as err:
         print(f"situ facts: bad input: {err}", file=sys.stderr)
         return 1

@@ -188,6 +188,15 @@ def run(args) -> int:
     sinks = []
     frames = late = 0
     status = 0
+    from ..progress import Progress
+    from ..sources import frame_count
+
+    progress = Progress("situ run", None)
+    if progress.enabled:          # on a terminal only: counting the frames first costs a read
+        try:
+            progress.total = frame_count(args.recording)
+        except Exception:         # noqa: BLE001 - a count for the progress line only
+            progress.total = None
     try:
         sinks = open_sinks(args)
         # an unreadable line stands in the stream for its frame: skipped, it keeps the numbering
@@ -202,6 +211,7 @@ def run(args) -> int:
                 sink.write(record, assessment)
             frames += 1
             late += assessment.late
+            progress.update(frames)
     except FrameError as err:
         print(f"situ: bad input: {err}", file=sys.stderr)
         print(f"situ: stopped after {plural(frames, 'assessed frame')} (use --skip-bad to skip bad frames)",
@@ -217,6 +227,7 @@ def run(args) -> int:
         print(f"situ run: {err}", file=sys.stderr)
         status = 2
     finally:
+        progress.close()
         for sink in sinks:
             sink.close()
         if out is not sys.stdout:
