@@ -116,6 +116,7 @@ def documented() -> set[str]:
     return paths
 
 
+@pytest.mark.slow   # a subprocess or many assessments: make test, not make check
 def test_every_documented_output_key_is_produced(produced):
     missing = sorted(documented() - produced)
     assert not missing, f"docs/FORMATS.md documents output keys situ does not write: {missing}"

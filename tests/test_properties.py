@@ -1,6 +1,7 @@
 """Property-based tests (hypothesis): the parser, the fact conversion and the whole pipeline."""
 
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -45,6 +46,7 @@ def assess(frames):
     return [assessor.feed(f).to_json() for f in frames]
 
 
+@pytest.mark.slow   # a subprocess or many assessments: make test, not make check
 @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(scene, st.sampled_from(LANES))
 def test_random_scenes_are_consistent_and_deterministic(vehicles, ego_lane):

@@ -50,6 +50,7 @@ def test_bad_fields(frame, mutate, field):
     assert error(frame).field == field
 
 
+@pytest.mark.slow   # a subprocess or many assessments: make test, not make check
 def test_keys_the_format_does_not_name_are_ignored_and_reported(frame, handmade_records):
     """docs/FORMATS.md: more keys may be added. An unknown key changes nothing and is reported, with the
     field it may be a misspelling of; an Assessor reports each field once, not every frame."""
@@ -80,6 +81,7 @@ def test_keys_the_format_does_not_name_are_ignored_and_reported(frame, handmade_
     assert [(u.frame, u.field) for u in reported] == [(None, "road.surface"), (0, "vehicles[0].colour")]
 
 
+@pytest.mark.slow   # a subprocess or many assessments: make test, not make check
 def test_run_reports_an_unknown_key_once_and_assesses_every_frame(tmp_path, handmade_records):
     records = copy.deepcopy(handmade_records[:6])
     for r in records[1:]:
@@ -102,6 +104,7 @@ def test_unknown_lane_and_time_order(frame, handmade_records):
     assert error(frame, road=road, previous_t=frame["t"]).field == "t"
 
 
+@pytest.mark.slow   # a subprocess or many assessments: make test, not make check
 def test_run_stops_at_the_first_bad_frame_with_earlier_results_written(tmp_path, handmade_records):
     records = copy.deepcopy(handmade_records[:8])
     records[5]["vehicles"][3]["fixation_probability"] = -0.1     # frame 4
@@ -144,6 +147,7 @@ def broken_at_line_51(tmp_path, handmade_records):
     return path
 
 
+@pytest.mark.slow   # a subprocess or many assessments: make test, not make check
 @pytest.mark.parametrize("recycle", ["1000", "0"])   # in a child process (the default) and in-process
 def test_skip_bad_goes_on_after_an_unreadable_line(tmp_path, handmade_records, recycle):
     path = broken_at_line_51(tmp_path, handmade_records)
@@ -161,6 +165,7 @@ def test_skip_bad_goes_on_after_an_unreadable_line(tmp_path, handmade_records, r
     assert "stopped after 49 assessed frames" in stopped.stderr
 
 
+@pytest.mark.slow   # a subprocess or many assessments: make test, not make check
 def test_the_reader_goes_on_after_an_unreadable_line(tmp_path, handmade_records):
     path = broken_at_line_51(tmp_path, handmade_records)
     skipped = []
@@ -265,6 +270,7 @@ def test_the_kb_computes_at_the_limits(handmade_records, sign):
     assert len(assessment.world.entities) == len(handmade_records[12]["vehicles"])
 
 
+@pytest.mark.slow   # a subprocess or many assessments: make test, not make check
 def test_run_reports_an_out_of_range_number_without_a_traceback(tmp_path, handmade_records):
     records = copy.deepcopy(handmade_records[:6])
     records[4]["vehicles"][3]["velocities"][0] = 1e30      # frame 3
@@ -278,6 +284,7 @@ def test_run_reports_an_out_of_range_number_without_a_traceback(tmp_path, handma
     assert len(out.stdout.splitlines()) == 3
 
 
+@pytest.mark.slow   # a subprocess or many assessments: make test, not make check
 @pytest.mark.parametrize("name", ["fast.bag", "fast.mcap"])
 def test_bags_reach_the_same_validation(tmp_path, handmade_records, name):
     """A bag's messages become records that go through parse_frame like JSON lines."""
@@ -298,6 +305,7 @@ def test_bags_reach_the_same_validation(tmp_path, handmade_records, name):
     assert "frame 3: field 'vehicles[3].velocities[0]': 1e+30 is outside the supported range" in run.stderr
 
 
+@pytest.mark.slow   # a subprocess or many assessments: make test, not make check
 def test_an_assessment_line_in_the_input_is_named(frame, handmade_assessments):
     err = error(copy.deepcopy(handmade_assessments[0]))
     assert "is an assessment (the output of `situ run`" in str(err)
