@@ -34,7 +34,7 @@ SLOW_MODULES = {
     "test_batch", "test_faults", "test_isolated", "test_takeover_scenario", "test_report",
     "test_run_sinks", "test_mcap", "test_stream", "test_maps", "test_open_vocabulary",
     "test_design_floors", "test_explain_command", "test_explain_scenario",
-    "test_newuser_cli", "test_newuser_files",
+    "test_newuser_cli", "test_newuser_files", "test_ros_bags",
 }
 # Modules whose tests share a ROS master, a cluster or an expensive module-scoped fixture: on one
 # xdist worker (make: --dist loadgroup), so the fixture is made once.
