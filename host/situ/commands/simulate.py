@@ -56,6 +56,9 @@ def register(sub) -> None:
 
     add_live_arguments(p)   # --live, --host, --port, --linger, --realtime: the drive in Foxglove as it runs
     p.set_defaults(func=run)
+    from ..paths import FILE, declare
+
+    declare(p, record=FILE, out=FILE)
 
 
 def _dump(record: dict) -> str:
@@ -205,6 +208,9 @@ def run(args) -> int:
           f"({sim_t / wall if wall > 0 else float('inf'):.2f}x real time); {events or 'no take-over'}"
           + (f"; {plural(skipped, 'bad frame')} skipped" if skipped else ""),
           file=sys.stderr)
+    if log.stopped is not None:
+        print(f"situ simulate: stopped at {log.stopped:.1f} s of {args.duration:g} s: {log.stop_reason}",
+              file=sys.stderr)
     return 0
 
 
