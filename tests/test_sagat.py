@@ -328,3 +328,142 @@ def test_answers_matched_at_some_grid_points_only_are_told_apart():
     found = {(0, "d"): result(["a", "b"]), (1, "d"): result(["a"])}
     never, partly = sagat.unmatched_at_points(answers, found, ["d"], 2)
     assert [a["query"] for a in never] == ["c"] and [a["query"] for a in partly] == ["b"]
+
+
+# --------------------------------------------------------------------------- a study's own results
+
+
+@pytest.fixture(scope="module")
+def batched(study):
+    """The study's drives through `situ batch` (the KB's default constants, SAGAT answers in the
+    assessments as `situ batch` writes them today)."""
+    out = study["root"] / "batch"
+    assert main(["batch", str(study["drives"]), "--out", str(out), "--workers", "2", "--no-progress"]) == 0
+    return out
+
+
+def _no_assessment(monkeypatch):
+    def refuse(*args, **kwargs):
+        raise AssertionError("a drive was assessed again")
+    monkeypatch.setattr(sagat, "_assess_freezes", refuse)
+
+
+def test_batch_json_records_the_constants_the_drives_ran_with(batched):
+    assert json.loads((batched / "batch.json").read_text(encoding="utf-8"))["consts"] == {}
+
+
+def test_a_batch_output_is_planned_from_its_own_assessments(study, batched, tmp_path, monkeypatch, capsys):
+    sheet = tmp_path / "sheet.csv"
+    _no_assessment(monkeypatch)
+    argv = ["sagat", "plan", str(batched), "--out", str(sheet), "--no-progress"]
+    for t in AT:
+        argv += ["--at", t]
+    assert main(argv) == 0
+    assert f"3 drive assessment(s) reused from {batched}, 0 assessed" in capsys.readouterr().err
+    # the same sheet as freezing the recordings themselves (assessed here, in this process)
+    direct = [sagat.freeze_drive(str(study["drives"] / f"{name}.jsonl"), name, {}, [float(t) for t in AT])
+              for name in sorted(study["records"])]
+    expected = sagat.sheet_rows(direct, sagat.Questions())
+    assert _read(sheet) == [{k: str(v) for k, v in r.items()} for r in expected]
+
+
+def test_a_batch_output_is_scored_from_its_own_assessments(study, scored, batched, tmp_path, monkeypatch, capsys):
+    out = tmp_path / "summary.csv"
+    _no_assessment(monkeypatch)
+    assert main(["sagat", "score", str(batched), "--answers", str(study["answers"]), "--out", str(out),
+                 "--no-progress"]) == 0
+    assert f"3 drive assessment(s) reused from {batched}, 0 assessed" in capsys.readouterr().err
+    assert _read(out) == scored["rows"]      # as scoring the recordings
+
+
+def test_fit_on_a_batch_output_assesses_only_the_grid_points_it_did_not_run(study, fitted, batched, tmp_path):
+    out = tmp_path / "fit.csv"
+    result = sagat.fit([batched], study["answers"], {"retention_ms": GRID}, out=out, workers=2)
+    default = GRID.index(sagat.kb_constants()["retention_ms"])          # the batch ran the KB's default
+    assert result["provenance"]["reused"] == [f"drive_{s}@{default}" for s in SEEDS]
+    assert len(result["provenance"]["assessed"]) == len(SEEDS) * (len(GRID) - 1)
+    assert _read(out) == fitted              # as fitting on the recordings
+
+
+def test_a_batch_without_sagat_answers_says_so_and_assesses_again(batched, tmp_path, capsys):
+    import shutil
+
+    bare = tmp_path / "bare"
+    shutil.copytree(batched, bare)
+    for f in (bare / "drives").glob("*.jsonl"):      # as a batch run without SAGAT answers writes them
+        lines = [json.loads(line) for line in f.read_text(encoding="utf-8").splitlines() if line.strip()]
+        f.write_text("".join(json.dumps({k: v for k, v in a.items() if k != "sagat"}) + "\n" for a in lines),
+                     encoding="utf-8")
+    sheets = {}
+    for name, results in (("full", batched), ("bare", bare)):
+        sheets[name] = tmp_path / f"{name}.csv"
+        assert main(["sagat", "plan", str(results), "--only-at", "--at", "3.0", "--out", str(sheets[name]),
+                     "--workers", "2", "--no-progress"]) == 0
+    err = capsys.readouterr().err
+    assert f"situ sagat plan: {bare} has no SAGAT answers (the batch ran without them): assessing 3 drive(s) " \
+           "again from the recordings" in err
+    assert f"0 drive assessment(s) reused from {bare}, 3 assessed" in err
+    assert _read(sheets["bare"]) == _read(sheets["full"]) and _read(sheets["full"])
+
+
+def test_a_sweep_output_is_frozen_at_the_setting_that_c_names(study, batched, tmp_path, monkeypatch, capsys):
+    import shutil
+
+    sweep = tmp_path / "sweep"            # a sweep of retention_ms whose 8000 setting is the batch's drives
+    (sweep / "drives").mkdir(parents=True)
+    shutil.copytree(batched / "drives", sweep / "drives" / "retention_ms=8000")
+    meta = json.loads((batched / "batch.json").read_text(encoding="utf-8"))
+    meta.update(sweep={"retention_ms": [2000, 8000]}, settings=["retention_ms=2000", "retention_ms=8000"])
+    (sweep / "batch.json").write_text(json.dumps(meta), encoding="utf-8")
+    _no_assessment(monkeypatch)
+    out = tmp_path / "s.csv"
+    argv = ["sagat", "score", str(sweep), "--answers", str(study["answers"]), "--out", str(out), "--no-progress"]
+    assert main(argv + ["-c", "retention_ms=4000"]) == 2          # no setting of the sweep
+    assert (f"situ sagat score: {sweep} is a sweep of 2 settings (retention_ms=2000; retention_ms=8000): name one "
+            "with -c, e.g. -c retention_ms=2000") in capsys.readouterr().err
+    for consts in (["-c", "retention_ms=8000"], []):                 # 8000 is the KB's default
+        assert main(argv + consts) == 0
+        assert "3 drive assessment(s) reused" in capsys.readouterr().err
+
+
+def test_a_batch_output_is_the_only_input(batched, study, tmp_path, capsys):
+    assert main(["sagat", "plan", str(batched), str(study["drives"]), "--out", str(tmp_path / "s.csv")]) == 2
+    assert f"{batched}: a `situ batch` output directory is the only input" in capsys.readouterr().err
+
+
+def test_fit_says_that_grid_points_tie_and_lists_them(tmp_path, monkeypatch, capsys):
+    drive = write_drive(tmp_path / "d.jsonl", takeover_drive(seed=0, duration=1.0, rate=2.0))
+    answers = tmp_path / "answers.csv"
+    answers.write_text("participant,drive,t,query,answer\np,d,0.5,q(a),yes\np,d,0.5,q(b),no\n", encoding="utf-8")
+
+    def same_at_every_point(study, names, grid, times, **kwargs):   # the constants change no answer
+        probes = [{"query": "q(a)", "level": 1, "truth": "yes", "predicted": "yes"},
+                  {"query": "q(b)", "level": 1, "truth": "yes", "predicted": "no"}]
+        return {(k, "d"): {"drive": "d", "error": None, "freezes": [{"at": 0.5, "scores": {}, "sagat": probes}]}
+                for k in range(len(grid))}
+    monkeypatch.setattr(sagat, "run_freezes", same_at_every_point)
+    out = tmp_path / "fit.csv"
+    assert main(["sagat", "fit", str(drive), "--answers", str(answers), "--grid", "retention_ms=2000,4000",
+                 "--grid", "fixation_threshold=50,60", "--out", str(out), "--no-progress"]) == 0
+    printed = capsys.readouterr().out
+    assert ("p: a tie of 4 grid points (agreement 1.000, kappa 1.000, n 2): retention_ms=2000 fixation_threshold=50; "
+            "retention_ms=2000 fixation_threshold=60; retention_ms=4000 fixation_threshold=50; "
+            "retention_ms=4000 fixation_threshold=60") in printed
+    rows = _read(out)
+    assert all(r["tied"] == "True" for r in rows) and sum(r["best"] == "True" for r in rows) == 2  # p and all
+
+
+def test_the_example_answers_fit_the_bundled_recording():
+    """fixtures/sagat/sheet.csv is `situ sagat plan fixtures/handmade_takeover.jsonl` as the KB
+    plans it today, and every answer of fixtures/sagat/answers.csv (tools/simulated_answers.py)
+    is a question of it: the README's `score` and `fit` commands run on them."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1] / "fixtures"
+    result = sagat.freeze_drive(str(root / "handmade_takeover.jsonl"), "handmade_takeover")
+    rows = sagat.sheet_rows([result], sagat.Questions())
+    assert _read(root / "sagat" / "sheet.csv") == [{k: str(v) for k, v in r.items()} for r in rows]
+    answers = sagat.read_answers(root / "sagat" / "answers.csv")
+    items, unmatched = sagat.join(answers, [result])
+    assert not unmatched and len(items) == 3 * len(rows)
+    assert {i.participant for i in items} == {"long_memory", "short_memory", "guesser"}

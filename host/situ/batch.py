@@ -654,6 +654,9 @@ def run_batch(
         "scheduler": scheduler or "local",
         "workers": n_workers,
         "wall_seconds": round(wall, 3),
+        # the -c overrides every drive ran with (a sweep's setting adds its own): situ sagat reads
+        # them to reuse these assessments when its constants are the same
+        "consts": dict(getattr(config, "consts", None) or {}),
         **({"sweep": sweep, "settings": [setting_name(s) for s in sweep_settings(sweep)]} if sweep else {}),
         "drives": [
             {"drive": r["drive"], **({"setting": r.get("setting")} if sweep else {}), "frames": r["frames"],

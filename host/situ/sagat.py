@@ -161,6 +161,55 @@ def _probe(d: dict) -> dict:
             "scores": {k: aw.get(k) for k in levels}}
 
 
+class _Freezer:
+    """The freezes of one drive, fed its assessments (dicts) in order: the logic that
+    freeze_drive (assessing a recording) and freeze_file (reading a batch's assessments) share."""
+
+    def __init__(self, times: Iterable[float] | None, defaults: bool):
+        self.wanted = sorted({float(t) for t in times or []})
+        self.defaults = defaults
+        self.nearest: dict[float, tuple[float, dict]] = {}
+        self.freezes: list[dict] = []
+        self.previous: dict | None = None
+        self.frames = 0
+        self.answered = False     # did any frame carry SAGAT answers?
+
+    def feed(self, d: dict) -> bool:
+        """Take one assessment; False when the rest of the drive is not needed."""
+        self.frames += 1
+        probe = _probe(d)
+        self.answered = self.answered or bool(probe["sagat"])
+        world = d.get("world") or {}
+        if self.defaults:
+            events = world.get("events") or []
+            for event, reason in (("takeover_request_start", "tor"), ("takeover_manual", "takeover")):
+                if event in events:
+                    self.freezes.append({**probe, "reason": reason, "at": _time_key(probe["t"])})
+            if world.get("ego_lane_change") and self.previous is not None:
+                self.freezes.append({**self.previous, "reason": "lane_change", "at": _time_key(self.previous["t"])})
+        for t in self.wanted:
+            gap = abs(probe["t"] - t)
+            if t not in self.nearest or gap < self.nearest[t][0]:
+                self.nearest[t] = (gap, probe)
+        self.previous = probe
+        # every time asked for is behind: the rest of the drive is not needed
+        return self.defaults or not self.wanted or probe["t"] < self.wanted[-1]
+
+    def result(self, path, name: str, consts: dict | None, error: str | None, started: float, **extra) -> dict:
+        freezes = list(self.freezes)
+        for t in self.wanted:
+            if t in self.nearest:
+                gap, probe = self.nearest[t]
+                freezes.append({**probe, "reason": "at", "at": _time_key(t), "off_by": round(gap, 6)})
+        return {"drive": name, "path": str(path), "consts": dict(consts or {}), "frames": self.frames,
+                "freezes": freezes, "error": error, "elapsed": time.perf_counter() - started,
+                "answered": self.answered, **extra}
+
+
+def _error_text(err: BaseException) -> str:
+    return f"{type(err).__name__}: {str(err).strip() or repr(err)}".splitlines()[0][:500]
+
+
 def freeze_drive(path: str, name: str, consts: dict[str, int] | None = None,
                  times: Iterable[float] | None = None, defaults: bool = True) -> dict:
     """Assess one recording and return its freezes (one Dask task; never raises for a bad drive).
@@ -176,75 +225,161 @@ def freeze_drive(path: str, name: str, consts: dict[str, int] | None = None,
     from .sources import read_records
 
     started = time.perf_counter()
-    wanted = sorted({float(t) for t in times or []})
-    nearest: dict[float, tuple[float, dict]] = {}
-    freezes: list[dict] = []
-    previous: dict | None = None
-    frames = 0
+    freezer = _Freezer(times, defaults)
     error = None
     try:
         config = Config(consts=dict(consts or {}), language=None)
         with _assessor(config, str(path)) as assessor:
             for record in read_records(path):
                 a = assessor.feed(record)
-                if a is None:
-                    continue
-                frames += 1
-                d = a.to_dict()
-                probe = _probe(d)
-                world = d.get("world") or {}
-                if defaults:
-                    events = world.get("events") or []
-                    for event, reason in (("takeover_request_start", "tor"), ("takeover_manual", "takeover")):
-                        if event in events:
-                            freezes.append({**probe, "reason": reason, "at": _time_key(probe["t"])})
-                    if world.get("ego_lane_change") and previous is not None:
-                        freezes.append({**previous, "reason": "lane_change", "at": _time_key(previous["t"])})
-                for t in wanted:
-                    gap = abs(probe["t"] - t)
-                    if t not in nearest or gap < nearest[t][0]:
-                        nearest[t] = (gap, probe)
-                previous = probe
-                if not defaults and wanted and probe["t"] >= wanted[-1]:
-                    break       # every time asked for is behind: the rest of the drive is not needed
+                if a is not None and not freezer.feed(a.to_dict()):
+                    break
     except Exception as err:  # noqa: BLE001 - a broken drive is reported, the study goes on
-        error = f"{type(err).__name__}: {str(err).strip() or repr(err)}".splitlines()[0][:500]
-    for t in wanted:
-        if t in nearest:
-            gap, probe = nearest[t]
-            freezes.append({**probe, "reason": "at", "at": _time_key(t), "off_by": round(gap, 6)})
-    return {"drive": name, "path": str(path), "consts": dict(consts or {}), "frames": frames,
-            "freezes": freezes, "error": error, "elapsed": time.perf_counter() - started}
+        error = _error_text(err)
+    return freezer.result(path, name, consts, error, started, reused=None)
 
 
-def run_freezes(paths: list[Path], names: list[str], grid: list[dict[str, int]],
+def freeze_file(assessments: str | os.PathLike, name: str, consts: dict[str, int] | None = None,
+                times: Iterable[float] | None = None, defaults: bool = True, recording: str | None = None) -> dict:
+    """freeze_drive from assessments already made (a `situ batch` output's drives/<name>.jsonl):
+    nothing is assessed again. The result's ``answered`` is False when no frame carries SAGAT
+    answers (the batch ran without them)."""
+    import json
+
+    started = time.perf_counter()
+    freezer = _Freezer(times, defaults)
+    error = None
+    try:
+        with open(assessments, encoding="utf-8") as f:
+            for number, line in enumerate(f, 1):
+                if not line.strip():
+                    continue
+                try:
+                    d = json.loads(line)
+                except json.JSONDecodeError as err:
+                    raise SagatError(f"{assessments}:{number}: not an assessment (JSON): {err}") from None
+                if not freezer.feed(d):
+                    break
+    except (OSError, SagatError) as err:
+        error = _error_text(err)
+    return freezer.result(recording or assessments, name, consts, error, started, reused=str(assessments))
+
+
+@dataclass
+class Study:
+    """The drives a SAGAT command freezes: the recordings, and for a `situ batch` output directory
+    the assessments it already made (``runs``: per setting, the constants it ran with, every KB
+    default filled in, and the directory of its drives/<name>.jsonl)."""
+    paths: list[Path]
+    names: list[str]
+    runs: list[tuple[dict[str, int], Path]]
+    batch: Path | None = None
+
+
+def is_batch_output(path: str | os.PathLike) -> bool:
+    """Is `path` a `situ batch` output directory (batch.json and drives/)?"""
+    p = Path(path)
+    return p.is_dir() and (p / "batch.json").is_file() and (p / "drives").is_dir()
+
+
+def batch_study(directory: str | os.PathLike) -> Study:
+    """The drives of a `situ batch` output: its recordings (batch.json's inputs, named as the
+    batch named them) and its assessments per setting (a sweep: drives/<setting>/)."""
+    import json
+
+    from .batch import drive_names, setting_name, sweep_settings
+
+    d = Path(directory)
+    try:
+        meta = json.loads((d / "batch.json").read_text(encoding="utf-8"))
+        paths = [Path(p) for p in meta["inputs"]]
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise SagatError(f"{d / 'batch.json'}: not the metadata of a `situ batch` run ({err})") from None
+    defaults, base = kb_constants(), dict(meta.get("consts") or {})
+    if meta.get("sweep"):
+        runs = [({**defaults, **base, **s}, d / "drives" / setting_name(s)) for s in sweep_settings(meta["sweep"])]
+    else:
+        runs = [({**defaults, **base}, d / "drives")]
+    return Study(paths, drive_names(paths), runs, d)
+
+
+def study_of(inputs: Iterable[str | os.PathLike]) -> Study:
+    """The recordings of the inputs, or the drives of one `situ batch` output directory."""
+    inputs = list(inputs)
+    batches = [i for i in inputs if is_batch_output(i)]
+    if not batches:
+        paths, names = recordings(inputs)
+        return Study(paths, names, [])
+    if len(inputs) > 1:
+        raise SagatError(f"{batches[0]}: a `situ batch` output directory is the only input; got also "
+                         f"{', '.join(str(i) for i in inputs if i != batches[0])}")
+    return batch_study(batches[0])
+
+
+def reusable(study: Study, consts: dict[str, int] | None) -> Path | None:
+    """The directory of the batch's assessments made with these constants (the KB's defaults
+    filled in on both sides), or None."""
+    wanted = {**kb_constants(), **(consts or {})}
+    return next((d for ran, d in study.runs if ran == wanted), None)
+
+
+def run_freezes(paths: list[Path] | Study, names: list[str] | None, grid: list[dict[str, int]],
                 times: dict[str, list[float]] | None = None, *, defaults: bool = True,
                 workers: int | None = None, scheduler: str | None = None,
                 progress: bool = False) -> dict[tuple[int, str], dict]:
-    """freeze_drive for every grid point (a consts dict) and drive, one Dask task each, on a local
-    cluster of `workers` single-threaded processes (or a running scheduler): {(point, drive): result}."""
+    """The freezes of every grid point (a consts dict) and drive: {(point, drive): result}.
+
+    Given a Study of a `situ batch` output, a point whose constants the batch ran with reads the
+    batch's assessments (freeze_file, nothing assessed again); a drive the batch has no SAGAT
+    answers for, or that it did not assess, is assessed again from its recording (the result's
+    ``unanswered`` or ``missing`` says why). Every other (point, drive) is freeze_drive, one Dask
+    task each, on a local cluster of `workers` single-threaded processes (or a running scheduler),
+    which starts only when something is to be assessed."""
+    study = paths if isinstance(paths, Study) else Study(list(paths), list(names or []), [])
+    times = times or {}
+    results: dict[tuple[int, str], dict] = {}
+    jobs: list[tuple[int, str, Path, dict]] = []
+    for k, consts in enumerate(grid):
+        ran = reusable(study, consts) if study.runs else None
+        for path, name in zip(study.paths, study.names):
+            note: dict[str, Any] = {}
+            if ran is not None:
+                done = ran / f"{name}.jsonl"
+                if done.is_file():
+                    found = freeze_file(done, name, consts, times.get(name), defaults, recording=str(path))
+                    if found["answered"] or found["error"]:
+                        results[(k, name)] = found
+                        continue
+                    note = {"unanswered": str(done)}    # the batch ran without SAGAT answers
+                else:
+                    note = {"missing": str(done)}       # the drive failed in the batch
+            jobs.append((k, name, path, note))
+    if jobs:
+        results.update(_assess_freezes(jobs, grid, times, defaults, workers, scheduler, progress))
+    return results
+
+
+def _assess_freezes(jobs, grid, times, defaults, workers, scheduler, progress) -> dict[tuple[int, str], dict]:
     from distributed import as_completed
 
     from .batch import dask_client
 
-    times = times or {}
     results: dict[tuple[int, str], dict] = {}
     token = uuid.uuid4().hex[:8]
     with dask_client(workers, scheduler) as client:
         futures = {}
-        for k, consts in enumerate(grid):
-            for path, name in zip(paths, names):
-                fut = client.submit(freeze_drive, str(path), name, consts, times.get(name), defaults,
-                                    key=f"sagat-{k}-{name}-{token}", pure=False)
-                futures[fut] = (k, name, str(path))
+        for k, name, path, note in jobs:
+            fut = client.submit(freeze_drive, str(path), name, grid[k], times.get(name), defaults,
+                                key=f"sagat-{k}-{name}-{token}", pure=False)
+            futures[fut] = (k, name, str(path), note)
         done = 0
         for fut in as_completed(futures):
-            k, name, path = futures[fut]
+            k, name, path, note = futures[fut]
             try:
-                results[(k, name)] = fut.result()
+                results[(k, name)] = {**fut.result(), **note}
             except Exception as err:  # noqa: BLE001 - e.g. a worker died
                 results[(k, name)] = {"drive": name, "path": path, "consts": grid[k], "frames": 0,
-                                      "freezes": [], "error": f"{type(err).__name__}: {err}"}
+                                      "freezes": [], "error": f"{type(err).__name__}: {err}", **note}
             fut.release()
             done += 1
             if progress:
@@ -252,6 +387,20 @@ def run_freezes(paths: list[Path], names: list[str], grid: list[dict[str, int]],
         if progress:
             print(file=sys.stderr)
     return results
+
+
+def provenance(found: dict[tuple[int, str], dict]) -> dict[str, list[str]]:
+    """Where the freezes came from: {"reused": [...], "assessed": [...], "unanswered": [...],
+    "missing": [...]}, each a list of "drive" (or "drive@point" for several points)."""
+    points = {k for k, _ in found}
+    out: dict[str, list[str]] = {"reused": [], "assessed": [], "unanswered": [], "missing": []}
+    for (k, name), r in sorted(found.items()):
+        label = name if len(points) == 1 else f"{name}@{k}"
+        out["reused" if r.get("reused") else "assessed"].append(label)
+        for why in ("unanswered", "missing"):
+            if r.get(why):
+                out[why].append(label)
+    return out
 
 
 def recordings(inputs: Iterable[str | os.PathLike]) -> tuple[list[Path], list[str]]:
@@ -311,31 +460,43 @@ def _csv_value(v: Any) -> Any:
 def plan(inputs: Iterable[str | os.PathLike], out: str | os.PathLike, *, at: Iterable[float] = (),
          consts: dict[str, int] | None = None, defaults: bool = True, language: str = "en",
          workers: int | None = None, scheduler: str | None = None, progress: bool = False) -> dict:
-    """Write the query sheet of the recordings; return {"rows", "drives", "errors"}."""
+    """Write the query sheet of the recordings (or of a `situ batch` output, whose assessments
+    are reused); return {"rows", "drives", "errors", "provenance"}."""
     questions = Questions(language, consts=consts)
-    paths, names = recordings(inputs)
-    times = {name: sorted(set(at)) for name in names} if at else {}
-    found = run_freezes(paths, names, [dict(consts or {})], times, defaults=defaults, workers=workers,
+    study = study_of(inputs)
+    _one_setting(study, consts)
+    times = {name: sorted(set(at)) for name in study.names} if at else {}
+    found = run_freezes(study, None, [dict(consts or {})], times, defaults=defaults, workers=workers,
                         scheduler=scheduler, progress=progress)
-    results = [found[(0, name)] for name in names]
+    results = [found[(0, name)] for name in study.names]
     rows = sheet_rows(results, questions)
     write_csv(out, rows, SHEET_COLUMNS)
-    return {"rows": rows, "drives": results, "errors": {r["drive"]: r["error"] for r in results if r["error"]}}
+    return {"rows": rows, "drives": results, "errors": {r["drive"]: r["error"] for r in results if r["error"]},
+            "provenance": provenance(found), "batch": study.batch}
+
+
+def _one_setting(study: Study, consts: dict[str, int] | None) -> None:
+    """plan and score freeze one setting: of a sweep's output, the one that -c names."""
+    if len(study.runs) > 1 and reusable(study, consts) is None:
+        settings = [d.name for _, d in study.runs]
+        raise SagatError(f"{study.batch} is a sweep of {len(settings)} settings ({'; '.join(settings)}): "
+                         f"name one with -c, e.g. -c {settings[0].replace(',', ' -c ')}")
 
 
 # --------------------------------------------------------------------------- answers and scores
 
 
-def _answered(inputs: Iterable[str | os.PathLike], answers: list[dict]) -> tuple[list[Path], list[str], list[str]]:
-    """The recordings that the answers name (only those are assessed), their names, and the drives
-    the answers name that are no recording of the inputs."""
-    paths, names = recordings(inputs)
+def _answered(inputs: Iterable[str | os.PathLike], answers: list[dict]) -> tuple[Study, list[str]]:
+    """The drives that the answers name (only those are frozen: a Study of the recordings or of a
+    `situ batch` output), and the drives the answers name that are no drive of the inputs."""
+    study = study_of(inputs)
     asked = {a["drive"] for a in answers}
-    keep = [(p, n) for p, n in zip(paths, names) if n in asked]
+    keep = [(p, n) for p, n in zip(study.paths, study.names) if n in asked]
     if not keep:
         raise SagatError(f"the answers name no drive of the recordings (answers: {', '.join(sorted(asked)) or 'none'}; "
-                         f"recordings: {', '.join(names)})")
-    return [p for p, _ in keep], [n for _, n in keep], sorted(asked - set(names))
+                         f"recordings: {', '.join(study.names)})")
+    chosen = Study([p for p, _ in keep], [n for _, n in keep], study.runs, study.batch)
+    return chosen, sorted(asked - set(study.names))
 
 
 def read_answers(path: str | os.PathLike) -> list[dict]:
@@ -505,18 +666,20 @@ def score(inputs: Iterable[str | os.PathLike], answers_path: str | os.PathLike, 
           workers: int | None = None, scheduler: str | None = None, progress: bool = False) -> dict:
     """Score the answers against situ's assessment of the recordings; write the summary CSV."""
     answers = read_answers(answers_path)
-    paths, names, unknown_drives = _answered(inputs, answers)
+    study, unknown_drives = _answered(inputs, answers)
+    _one_setting(study, consts)
     times = answer_times(answers)
-    found = run_freezes(paths, names, [dict(consts or {})], times, defaults=False, workers=workers,
+    found = run_freezes(study, None, [dict(consts or {})], times, defaults=False, workers=workers,
                         scheduler=scheduler, progress=progress)
-    results = [found[(0, name)] for name in names]
+    results = [found[(0, name)] for name in study.names]
     items, unmatched = join(answers, results)
     rows = summary_rows(items)
     write_csv(out, rows, SUMMARY_COLUMNS + EXTRA_COLUMNS)
     if freezes_out:
         write_csv(freezes_out, freeze_rows(items), FREEZE_COLUMNS)
     return {"rows": rows, "items": items, "unmatched": unmatched, "unknown_drives": unknown_drives,
-            "errors": {r["drive"]: r["error"] for r in results if r["error"]}}
+            "errors": {r["drive"]: r["error"] for r in results if r["error"]},
+            "provenance": provenance(found), "batch": study.batch}
 
 
 # --------------------------------------------------------------------------- fitting the constants
@@ -574,6 +737,9 @@ def fit_rows(grid: dict[str, list[int]], points: list[dict[str, int]], answers: 
                 best_row = row
         if best_row is not None:
             best_row["best"] = True
+        for row in mine:   # the points as good as the best (it is the first of them in the grid's order)
+            row["tied"] = best_row is not None and bool(row["n"]) and not _better(row, best_row) \
+                and not _better(best_row, row)
         rows.extend(mine)
     return rows
 
@@ -595,17 +761,21 @@ def fit(inputs: Iterable[str | os.PathLike], answers_path: str | os.PathLike, gr
     points = grid_points(grid, consts)
     for point in points:
         Config(consts=point)        # unknown names fail here, with the close names
-    paths, names, unknown_drives = _answered(inputs, answers)
-    found = run_freezes(paths, names, points, answer_times(answers), defaults=False, workers=workers,
+    study, unknown_drives = _answered(inputs, answers)
+    names = study.names
+    found = run_freezes(study, None, points, answer_times(answers), defaults=False, workers=workers,
                         scheduler=scheduler, progress=progress)
     rows = fit_rows(grid, points, answers, found, names)
     unmatched, partly = unmatched_at_points(answers, found, names, len(points))
     if out:
-        write_csv(out, rows, ["participant", *grid, "n", *FIT_METRICS, "best"])
+        write_csv(out, rows, ["participant", *grid, "n", *FIT_METRICS, "best", "tied"])
     best = {r["participant"]: r for r in rows if r["best"]}
+    ties = {p: [r for r in rows if r["participant"] == p and r["tied"]] for p in best}
     errors = {f"{name}@{k}": r["error"] for (k, name), r in found.items() if r["error"]}
-    return {"rows": rows, "best": best, "points": points, "errors": errors, "unknown_drives": unknown_drives,
-            "unmatched": unmatched, "unmatched_somewhere": partly}
+    return {"rows": rows, "best": best, "ties": {p: t for p, t in ties.items() if len(t) > 1},
+            "points": points, "errors": errors, "unknown_drives": unknown_drives,
+            "unmatched": unmatched, "unmatched_somewhere": partly, "provenance": provenance(found),
+            "batch": study.batch}
 
 
 def unmatched_at_points(answers: list[dict], found: dict[tuple[int, str], dict], names: list[str],

@@ -8,7 +8,8 @@ import sys
 
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("inputs", nargs="+", metavar="RECORDING",
-                   help="recordings (JSON lines or bags; a directory stands for the recordings in it)")
+                   help="recordings (JSON lines or bags; a directory stands for the recordings in it), or "
+                        "one `situ batch` output directory, whose assessments are reused")
     p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
                    help="override a KB #const for every drive (repeatable)")
     where = p.add_mutually_exclusive_group()
@@ -96,6 +97,24 @@ def _report_answer_problems(result: dict, command: str) -> None:
               f"(counted where they match; e.g. {partly[0]})", file=sys.stderr)
 
 
+def _report_provenance(result: dict, command: str) -> None:
+    """Where the freezes came from, when a `situ batch` output was given: what was reused, what
+    was assessed again and why."""
+    batch = result.get("batch")
+    if batch is None:
+        return
+    prov = result["provenance"]
+    if prov["unanswered"]:
+        print(f"situ sagat {command}: {batch} has no SAGAT answers (the batch ran without them): assessing "
+              f"{len(prov['unanswered'])} drive(s) again from the recordings ({', '.join(prov['unanswered'])})",
+              file=sys.stderr)
+    if prov["missing"]:
+        print(f"situ sagat {command}: {batch} has no assessments of {', '.join(prov['missing'])} (failed in the "
+              "batch): assessing again", file=sys.stderr)
+    print(f"situ sagat {command}: {len(prov['reused'])} drive assessment(s) reused from {batch}, "
+          f"{len(prov['assessed'])} assessed", file=sys.stderr)
+
+
 def _fmt(x) -> str:
     return "-" if x is None else f"{x:.3f}"
 
@@ -114,6 +133,7 @@ def run_plan(args) -> int:
     except ValueError as err:
         print(f"situ sagat plan: {err}", file=sys.stderr)
         return 2
+    _report_provenance(result, "plan")
     _report_errors(result["errors"], "plan")
     freezes = {(r["drive"], r["t"]) for r in result["rows"]}
     print(f"situ sagat plan: {len(result['rows'])} queries at {len(freezes)} freezes of "
@@ -139,6 +159,7 @@ def run_score(args) -> int:
     except (ValueError, OSError) as err:
         print(f"situ sagat score: {err}", file=sys.stderr)
         return 2
+    _report_provenance(result, "score")
     _report_errors(result["errors"], "score")
     _report_answer_problems(result, "score")
     for row in result["rows"]:
@@ -161,9 +182,16 @@ def run_fit(args) -> int:
     except (ValueError, OSError) as err:
         print(f"situ sagat fit: {err}", file=sys.stderr)
         return 2
+    _report_provenance(result, "fit")
     _report_errors(result["errors"], "fit")
     _report_answer_problems(result, "fit")
     for participant, row in result["best"].items():
+        tied = result["ties"].get(participant)
+        if tied:   # several points fit equally well: the answers do not tell them apart
+            values = "; ".join(" ".join(f"{n}={r[n]}" for n in grid) for r in tied)
+            print(f"{participant}: a tie of {len(tied)} grid points (agreement {_fmt(row['agreement'])}, kappa "
+                  f"{_fmt(row['kappa'])}, n {row['n']}): {values}")
+            continue
         values = " ".join(f"{n}={row[n]}" for n in grid)
         print(f"{participant}: {values} (agreement {_fmt(row['agreement'])}, kappa {_fmt(row['kappa'])}, "
               f"n {row['n']})")
