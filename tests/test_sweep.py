@@ -84,7 +84,7 @@ def test_the_report_compares_the_settings(sweep):
     assert all(r["L1 at TOR"] is not None and 0.0 <= r["L1 at TOR"] <= 1.0 for r in rows)
     assert all(len(r["_l1_at_tor"]) == 2 for r in rows)
     section = sweep_section(summary, sweep["out"])
-    assert "<h2>Parameter sweep</h2>" in section and section.count("<img") == 2
+    assert "<h2>Parameter sweep: the settings compared</h2>" in section and section.count("<img") == 2
     assert all(s in section for s in SETTINGS)
     plain = batch.summary_frame([{**batch.error_row("x", "x", "e")}])
     assert sweep_section(plain, sweep["out"]) == ""

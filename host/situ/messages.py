@@ -95,3 +95,48 @@ class Messages:
         fields = {**{k: v for k, v in cause.items() if k != "kind"}, "kind": kind, "element": element,
                   "cause": cause.get("kind")}
         return " ".join(self._format.vformat(template, (), fields).split())
+
+
+class ReportWords:
+    """What situ's report says in words (kb/messages/<language>.ini, [levels] and [causes]):
+    each score level's name and meaning, and a divergence's causes in words that need no KB."""
+
+    def __init__(self, language: str = "en", path: str | Path | None = None):
+        self.path = Path(path) if path else kb_dir() / "messages" / f"{language}.ini"
+        parser = configparser.ConfigParser(interpolation=None, delimiters=("=",))
+        parser.optionxform = str
+        try:
+            parser.read(self.path, encoding="utf-8")
+        except configparser.Error as err:
+            raise MessageError(f"{self.path}: {err}") from None
+
+        def section(name: str) -> dict[str, str]:
+            return dict(parser.items(name)) if parser.has_section(name) else {}
+
+        self.levels, self.causes, self.words = section("levels"), section("causes"), section("words")
+        self._format = _Formatter(self.words)
+
+    def level_name(self, level: str) -> str:
+        return self.levels.get(f"{level}.name", level.upper())
+
+    def level(self, level: str, key: str = "") -> str | None:
+        """The level's meaning (key ""), or its `blank` / `note` line; None when the file has none."""
+        return self.levels.get(f"{level}.{key}" if key else level)
+
+    def cause(self, kind: str, cause: dict) -> str:
+        """One cause of a divergence of `kind` in words: its [causes] line (KIND.CAUSE, else
+        CAUSE), else its name and details in plain words."""
+        name = str(cause.get("kind", ""))
+        fields = {k: v for k, v in cause.items() if k != "kind"}
+        template = self.causes.get(f"{kind}.{name}", self.causes.get(name))
+        if template is not None:
+            return " ".join(self._format.vformat(template, (), fields).split())
+        details = ", ".join(f"{k.replace('_', ' ')} {self._value(k, v)}" for k, v in fields.items())
+        return name.replace("_", " ") + (f" ({details})" if details else "")
+
+    def _value(self, key: str, value) -> str:
+        if isinstance(value, list):
+            return ", ".join(self._value(key, v) for v in value)
+        if isinstance(value, float):
+            return f"{value:.1f}"
+        return str(self.words.get(f"{key}.{value}", self.words.get(str(value), value)))

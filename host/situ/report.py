@@ -23,6 +23,19 @@ from typing import Any
 
 from situ import batch as _batch
 from situ import scene_view as sv
+from situ.messages import ReportWords
+
+_WORDS: dict[str, ReportWords] = {}
+
+
+def words(language: str = "en") -> ReportWords:
+    """The report's words (kb/messages/<language>.ini [levels], [causes]), read once."""
+    if language not in _WORDS:
+        _WORDS[language] = ReportWords(language)
+    return _WORDS[language]
+
+
+SMALL_N = 10   # at most this many drives (per setting): points, not histograms or boxes
 
 KEY_EVENTS = (("tor", "TOR", "#d62728"), ("takeover", "take-over", "#ff7f0e"), ("lane_change", "lane change", "#2ca02c"))
 LEVEL_COLOURS = {"l1": "#1f77b4", "l2": "#9467bd", "l3": "#17becf"}
@@ -154,15 +167,21 @@ def levels_figure(assessments: list[dict], rows: list[dict], title: str):
     """The figure of plot_levels."""
     plt = _plt()
     ts = [float(a.get("t", 0.0)) for a in assessments]
-    fig, (ax, axd) = plt.subplots(2, 1, figsize=(11, 4.8), sharex=True,
-                                  gridspec_kw={"height_ratios": [3, 1.3], "hspace": 0.08})
+    targets = attention_timeline(assessments)
+    names = list(dict.fromkeys(r["target"] for r in targets))
+    shown = names[:ATTENTION_ROWS]
+    rows_h = 0.32 * max(len(shown) + (len(names) > len(shown)), 1) + 0.35
+    fig, (ax, axd, axa) = plt.subplots(3, 1, figsize=(11, 4.8 + rows_h), sharex=True,
+                                       gridspec_kw={"height_ratios": [3, 1.3, rows_h], "hspace": 0.1})
     levels = sorted({level for a in assessments for level in sv.scores(a)})
+    w = words()
     for level in levels:
         colour = level_colour(level)
         ys = [(a.get("awareness") or {}).get(level) for a in assessments]
         gaps = any(y is None for y in ys)
         ys = [float("nan") if y is None else float(y) for y in ys]
-        ax.plot(ts, ys, color=colour, lw=1.8, label=level.upper() + (" (gaps: no task)" if gaps else ""))
+        blank = w.level(level, "blank") or "not defined there"
+        ax.plot(ts, ys, color=colour, lw=1.8, label=w.level_name(level) + (f" (blank: {blank})" if gaps else ""))
     ax.set_ylim(-0.03, 1.05)
     ax.set_ylabel("awareness score")
     ax.set_title(title, pad=30)   # room for two rows of event labels
@@ -173,27 +192,78 @@ def levels_figure(assessments: list[dict], rows: list[dict], title: str):
                    for a in assessments] for k in kinds]
         axd.stackplot(ts, stacks, labels=kinds, colors=[DIV_COLOURS.get(k, "#999999") for k in kinds],
                       alpha=0.85, step=None)
-        axd.legend(loc="upper left", fontsize=7, ncol=min(len(kinds), 4), frameon=False)
+        axd.legend(loc="upper left", bbox_to_anchor=(1.0, 1.05), fontsize=7, frameon=False,
+                   labels=[k.replace("_", " ") for k in kinds])
     else:
         axd.text(0.5, 0.5, "no divergences", transform=axd.transAxes, ha="center", va="center", color="#777")
     axd.set_ylabel("divergences")
-    axd.set_xlabel("t [s]")
+    _draw_attention(axa, targets, shown, ts)
+    axa.set_xlabel("t [s]")
     marks = []
     for row in rows:
         kt = _key_times(row)
         for key, label, colour in KEY_EVENTS:
             if kt[key] is not None:
-                for a_ in (ax, axd):
+                for a_ in (ax, axd, axa):
                     a_.axvline(kt[key], color=colour, ls="--", lw=1.2)
                 marks.append((kt[key], label, colour))
         if kt["tor"] is not None:
             end = kt["lane_change"] if kt["lane_change"] is not None else (ts[-1] if ts else kt["tor"])
             ax.axvspan(kt["tor"], end, color="#f2f2f2", zorder=0)
-    ax.legend(loc="lower right", ncol=3, frameon=False)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), frameon=False, fontsize=8)
     if ts:
         ax.set_xlim(ts[0], ts[-1] if ts[-1] > ts[0] else ts[0] + 1)
     _event_labels(fig, ax, marks)
     return fig
+
+
+ATTENTION_ROWS = 8   # the attention targets drawn each on a row of their own (the rest: "other")
+
+
+def element_words(element: str | None) -> str:
+    """A divergence's element (a KB term) in words: "gap(c10,c8)" -> "gap c10–c8",
+    "change_lane(-3,-2,behind(v2))" -> "lane change -3 → -2"; a vehicle stays its id."""
+    if not element:
+        return "none"
+    kind, parts = sv.parse_element(element)
+    if kind == "gap" and parts:
+        return "gap " + "–".join(parts)
+    if kind == "lane_change" and len(parts) >= 2:
+        return f"lane change {parts[0]} → {parts[1]}"
+    return str(element)
+
+
+def attention_timeline(assessments: list[dict]) -> list[dict]:
+    """What the HMI pointed at over the drive: intervals {from, to, target} of consecutive frames
+    with the same attention target (None: nothing), each to the next interval's start."""
+    out: list[dict] = []
+    for a in assessments:
+        target = (a.get("awareness") or {}).get("attention_target")
+        t = float(a.get("t", 0.0))
+        if out and out[-1]["target"] == target:
+            out[-1]["to"] = t
+        else:
+            if out:
+                out[-1]["to"] = t
+            out.append({"from": t, "to": t, "target": target})
+    return [i for i in out if i["target"]]
+
+
+def _draw_attention(ax, targets: list[dict], shown: list[str], ts: list[float]) -> None:
+    """The attention-target timeline: a row per target, a bar where the HMI pointed at it."""
+    from situ import scene_view as _sv
+
+    rows = shown + (["other"] if len({r["target"] for r in targets}) > len(shown) else [])
+    for r in targets:
+        y = rows.index(r["target"]) if r["target"] in shown else len(rows) - 1
+        width = max(r["to"] - r["from"], (ts[1] - ts[0]) if len(ts) > 1 else 0.1)
+        ax.broken_barh([(r["from"], width)], (y - 0.35, 0.7), facecolors=_sv.ATTENTION_COLOUR,
+                       edgecolors="#8a6d00", linewidth=0.5)
+    ax.set_yticks(range(len(rows)), [element_words(t) if t != "other" else "other" for t in rows], fontsize=8)
+    ax.set_ylim(len(rows) - 0.5 if rows else 0.5, -0.5)
+    ax.set_ylabel("HMI points at", fontsize=8)
+    if not targets:
+        ax.text(0.5, 0.5, "no attention target", transform=ax.transAxes, ha="center", va="center", color="#777")
 
 
 def _event_labels(fig, ax, marks: list[tuple[float, str, str]]) -> None:
@@ -269,7 +339,7 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
     w = sv.LANE_WIDTH
     for lane, y in centres.items():
         ax.add_patch(Rectangle((x0, y - w / 2), x1 - x0, w, facecolor="#e6e6e6", edgecolor="none", zorder=0))
-        ax.text(x0 + 1, y, f"lane {lane}", fontsize=7, color="#666", va="center", zorder=1, clip_on=True)
+        ax.text(x0 + 1, y, f"lane {lane}", fontsize=9, color="#555", va="center", zorder=1, clip_on=True)
     # where a lane ends (from the recording's road line): hatched from its end on
     for lane, end in (lane_ends or {}).items():
         if lane in centres and end < x1:
@@ -279,7 +349,7 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
                                    hatch="///", lw=0, zorder=1, label="lane end"))
             if end >= x0:
                 ax.axvline(end, ymin=0, ymax=1, color="#c0392b", lw=1.5, zorder=2)
-                ax.text(end, y, " lane ends", fontsize=7, color="#c0392b", va="center", ha="left", zorder=8,
+                ax.text(end, y, " lane ends", fontsize=9, color="#c0392b", va="center", ha="left", zorder=8,
                         clip_on=True)
     ys_edges = sorted({round(y + s * w / 2, 3) for y in centres.values() for s in (-1, 1)})
     for i, y in enumerate(ys_edges):
@@ -300,7 +370,7 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
         colour = sv.status_colour(status.get(vid))
         ax.add_patch(box(p, facecolor=colour, edgecolor="black", lw=0.6, zorder=3))
         # above the attention ring (zorder 7), on a white ground, so the ring never hides the name
-        ax.text(p["x"], p["y"] + (p.get("width") or 1.8) / 2 + 0.25, vid, fontsize=7, ha="center", va="bottom",
+        ax.text(p["x"], p["y"] + (p.get("width") or 1.8) / 2 + 0.25, vid, fontsize=9, ha="center", va="bottom",
                 zorder=9, clip_on=True, bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.8, "pad": 0.6})
     for vid, p in dpos.items():
         if vid == ego_id or p.get("x") is None:
@@ -311,7 +381,7 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
             ax.plot([wp["x"], p["x"]], [wp["y"], p["y"]], color="#1a1a1a", lw=0.8, zorder=4)
     if ego:
         ax.add_patch(box(ego, facecolor=sv.EGO_COLOUR, edgecolor="black", lw=0.8, zorder=5))
-        ax.text(ego["x"], ego["y"] - (ego.get("width") or 1.9) / 2 - 0.25, ego_id or "ego", fontsize=7, ha="center",
+        ax.text(ego["x"], ego["y"] - (ego.get("width") or 1.9) / 2 - 0.25, ego_id or "ego", fontsize=9, ha="center",
                 va="top", color=sv.EGO_COLOUR, weight="bold", zorder=6, clip_on=True)
     # the attention target
     if kind == "vehicle":
@@ -340,12 +410,12 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
     ax.set_yticks([])
     aw = a.get("awareness") or {}
 
-    def fmt(v):
-        return "no task" if v is None else f"{v:.2f}"
+    def fmt(level, v):
+        return f"blank ({words().level(level, 'blank') or 'not defined'})" if v is None else f"{v:.2f}"
 
-    levels = "  ".join(f"{k.upper()} {fmt(v)}" for k, v in sv.scores(a).items())
+    levels = "  ".join(f"{k.upper()} {fmt(k, v)}" for k, v in sv.scores(a).items())
     ax.set_title(f"{label}: t = {float(a.get('t', 0.0)):.2f} s (frame {a.get('frame')})   "
-                 f"{levels}   attention: {target or 'none'}", loc="left")
+                 f"{levels}   the HMI points at: {element_words(target)}", loc="left", fontsize=10)
     if not wpos and not dpos:
         ax.text(0.5, 0.5, "no positions in this assessment", transform=ax.transAxes, ha="center", va="center")
     ax.set_xlabel("x (station along the road) [m]")
@@ -409,7 +479,7 @@ def birdseye_figure(assessments: list[dict], row: dict, title: str, records: lis
     fig, axes = plt.subplots(len(frames), 1, figsize=(11, 2.3 * len(frames) + 0.9), squeeze=False)
     for ax, (label, a) in zip(axes[:, 0], frames):
         _draw_birdseye(ax, a, centres, label, records_by_t, lane_ends_of(records))
-    fig.legend(handles=_legend_handles(), loc="lower center", ncol=5, fontsize=8,
+    fig.legend(handles=_legend_handles(), loc="lower center", ncol=5, fontsize=9,
                frameon=False, bbox_to_anchor=(0.5, -0.02))
     fig.suptitle(title, x=0.01, ha="left", fontsize=10)
     fig.tight_layout(rect=(0, 0.16 if len(frames) == 1 else 0.07, 1, 0.97))
@@ -435,23 +505,58 @@ def message_timeline(assessments: list[dict]) -> list[dict]:
 
 
 def _causes_html(a: dict, limit: int = 5) -> str:
-    """The first divergences of one frame with their messages and causes."""
+    """The first divergences of one frame: the HMI's message as the headline, its causes in words
+    that need no KB ([causes] of kb/messages/en.ini), and the KB's own terms in a details element."""
     divergences = (a.get("awareness") or {}).get("divergences") or []
     if not divergences:
         return '<p class="meta">no divergences: the driver\'s picture matches the scene</p>'
+    w = words()
     items = []
     for d in divergences[:limit]:
-        causes = "; ".join(
+        kind, element = str(d.get("kind")), d.get("element")
+        because = d.get("because") or []
+        why = "; ".join(html.escape(w.cause(kind, c)) for c in because)
+        raw = "; ".join(
             html.escape(c.get("kind", "")) + (" (" + ", ".join(f"{html.escape(k)} = {html.escape(str(v))}"
                                                               for k, v in c.items() if k != "kind") + ")"
                                               if len(c) > 1 else "")
-            for c in d.get("because") or [])
-        items.append(f"<li><b>{html.escape(str(d.get('message') or d.get('kind')))}</b><br>"
-                     f"<span class=\"meta\">{html.escape(str(d.get('kind')))} {html.escape(str(d.get('element')))} "
-                     f"(priority {d.get('priority')})</span>"
-                     + (f"<br><span class=\"why\">because: {causes}</span>" if causes else "") + "</li>")
+            for c in because)
+        headline = d.get("message") or f"{kind.replace('_', ' ')}: {element_words(element)}"
+        items.append(f"<li><b>{html.escape(str(headline))}</b>"
+                     + (f'<br><span class="why">why: {why}</span>' if why else "")
+                     + f'<details><summary>KB terms</summary><code>{html.escape(kind)} '
+                       f"{html.escape(str(element))}</code> (priority {d.get('priority')})"
+                     + (f"<br>because: <code>{raw}</code>" if raw else "") + "</details></li>")
     more = len(divergences) - limit
     return "<ol>" + "".join(items) + "</ol>" + (f'<p class="meta">… and {more} more</p>' if more > 0 else "")
+
+
+def divergence_line(counts: Any) -> str:
+    """A drive's divergence counts ({"phantom_gap": 2, ...}, or its JSON) as a readable line:
+    "2 phantom gap, 1 forgotten vehicle", most first."""
+    if isinstance(counts, str):
+        try:
+            counts = json.loads(counts)
+        except json.JSONDecodeError:
+            return counts
+    if not isinstance(counts, dict) or not counts:
+        return "none"
+    ranked = sorted(counts.items(), key=lambda kv: (-int(kv[1] or 0), kv[0]))
+    return ", ".join(f"{n} {k.replace('_', ' ')}" for k, n in ranked if n)
+
+
+def legend_html(levels: list[str]) -> str:
+    """What the numbers mean: each score level in words (kb/messages/en.ini [levels])."""
+    w = words()
+    items = []
+    for level in levels:
+        text = w.level(level)
+        note = w.level(level, "note")
+        items.append(f"<dt>{html.escape(w.level_name(level))}</dt><dd>{html.escape(text or 'a score of the KB')}"
+                     + (f"<br><i>{html.escape(note)}</i>" if note else "") + "</dd>")
+    return ('<div class="legend"><h4>What the numbers mean</h4><p class="meta">Each score is between 0 '
+            "(the driver's picture has none of it right) and 1 (all of it); a frame with nothing to know "
+            f"scores 1.</p><dl>{''.join(items)}</dl></div>")
 
 
 def _timeline_html(assessments: list[dict]) -> str:
@@ -471,86 +576,173 @@ def _num(series):
     return pd.to_numeric(series, errors="coerce").dropna()
 
 
+GROUP_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+                 "#bcbd22", "#17becf"]
+
+
+def _groups(ok) -> list[tuple[str | None, Any]]:
+    """(setting, its rows) per setting of a sweep, else [(None, all rows)]."""
+    from .report_sweep import is_sweep, settings_of
+
+    if is_sweep(ok):
+        return [(setting, ok[ok["setting"].astype(str) == setting]) for setting in settings_of(ok)]
+    return [(None, ok)]
+
+
+def _count(part, values) -> str:
+    """"n=3 drives" (a drive counts once, however many settings or take-overs it has)."""
+    drives = int(part.loc[values.index, "drive"].nunique()) if len(values) else 0
+    rows = len(values)
+    return f"n={drives} drive{'s' if drives != 1 else ''}" + (f" ({rows} take-overs)" if rows != drives else "")
+
+
+def _spread(n: int, width: float = 0.25) -> list[float]:
+    """Offsets of n points in a strip (evenly spread, the same every run)."""
+    return [0.0] if n <= 1 else [-width + 2 * width * i / (n - 1) for i in range(n)]
+
+
 def plot_distributions(summary) -> list[tuple[str, str]]:
-    """The batch plots: (caption, base64 PNG)."""
+    """The batch plots: (caption, base64 PNG). A drive counts once (n = drives, not runs); a
+    sweep's plots have a row or a colour per setting; with few drives (SMALL_N) each drive is a
+    point, not part of a histogram or a box."""
     plt = _plt()
     from matplotlib.ticker import MaxNLocator
 
     ok = summary[summary["status"] == "ok"]
+    groups = _groups(ok)
+    sweep = groups[0][0] is not None
+    small = sweep or all(part["drive"].nunique() <= SMALL_N for _, part in groups)
     out = []
 
-    fig, axes = plt.subplots(1, 3, figsize=(12, 3.4))
+    labels_y = [str(g) for g, _ in groups]
+    fig, axes = plt.subplots(1, 3, figsize=(12, 1.9 + 0.45 * len(groups) if sweep else (2.6 if small else 3.4)),
+                             sharey=sweep)
     for ax, col, label, colour in (
         (axes[0], "takeover_time", "take-over time (TOR -> take-over) [s]", "#ff7f0e"),
         (axes[1], "lane_change_time", "TOR -> lane change [s]", "#2ca02c"),
         (axes[2], "left_lane_fixation_time", "TOR -> first fixation on the left lane [s]", "#1f77b4"),
     ):
-        vals = _num(ok[col])
-        if len(vals):
-            ax.hist(vals, bins=min(max(len(vals), 3), 20), color=colour, edgecolor="white")
-            ax.yaxis.set_major_locator(MaxNLocator(integer=True))
-            ax.axvline(vals.median(), color="black", lw=1, ls="--")
-            ax.text(0.98, 0.95, f"n={len(vals)}\nmedian {vals.median():.2f} s", transform=ax.transAxes,
-                    ha="right", va="top", fontsize=8)
-        else:
-            ax.text(0.5, 0.5, "no data", transform=ax.transAxes, ha="center", va="center", color="#777")
+        notes = []
+        for i, (_, part) in enumerate(groups):
+            vals = _num(part[col]) if col in part else _num(part["drive"].iloc[:0])
+            if not len(vals):
+                notes.append("no data")
+                continue
+            med = float(vals.median())
+            notes.append(f"{_count(part, vals)}, median {med:.2f} s")
+            if small:
+                order = vals.sort_values()
+                ys = [i + d for d in _spread(len(vals))]
+                ax.scatter(list(order), ys, s=36, color=colour if not sweep else GROUP_COLOURS[i % 10],
+                           edgecolor="black", lw=0.5, zorder=3)
+                if not sweep:   # few drives: each point says which drive it is
+                    for x, y, idx in zip(order, ys, order.index):
+                        ax.annotate(str(part.loc[idx, "drive"]), (x, y), xytext=(5, 0), textcoords="offset points",
+                                    va="center", fontsize=7, color="#444")
+                ax.plot([med, med], [i - 0.38, i + 0.38], color="black", lw=1.4, zorder=2)
+            else:
+                ax.hist(vals, bins=min(max(len(vals), 3), 20), color=colour, edgecolor="white")
+                ax.axvline(med, color="black", lw=1, ls="--")
+                ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+                ax.set_ylabel("drives")
+        if small:
+            ax.set_ylim(len(groups) - 0.5, -0.5)
+            if sweep:
+                ax.set_yticks(range(len(groups)), labels_y, fontsize=8)
+                ax.tick_params(labelleft=ax is axes[0])
+            else:
+                ax.set_yticks([])
+        # the count and the median above the plot, where they overlap no point and no line
+        if sweep:
+            notes = [f"{g}: {note}" for g, note in zip(labels_y, notes)]
+        ax.set_title("\n".join(notes), fontsize=7 if sweep else 8, loc="left")
         ax.set_xlabel(label)
-        ax.set_ylabel("drives")
     fig.tight_layout()
-    out.append(("Take-over timing across drives (dashed: median)", _png(fig)))
+    what = "a dot per drive, the bar: the median" if small else "dashed: median"
+    out.append((f"Take-over timing across drives{' per setting' if sweep else ''} ({what})", _png(fig)))
 
-    fig, ax = plt.subplots(figsize=(12, 3.6))
-    data, labels, colours = [], [], []
     levels = sorted(c[:-4] for c in summary.columns if c.endswith("_min") and f"{c[:-4]}_mean" in summary.columns)
-    for level in levels:
-        for stat in ("min", "mean"):
-            data.append(_num(ok[f"{level}_{stat}"]).tolist())
-            labels.append(f"{level.upper()} {stat}")
-            colours.append(level_colour(level))
-    if any(data):
-        bp = ax.boxplot([d if d else [float("nan")] for d in data], tick_labels=labels, patch_artist=True,
-                        widths=0.55)
-        for patch, c, lab in zip(bp["boxes"], colours, labels):
-            patch.set_facecolor(c)
-            patch.set_alpha(0.45 if lab.endswith("min") else 0.85)
-        for i, d in enumerate(data, 1):
-            ax.scatter([i] * len(d), d, s=10, color="black", zorder=3, alpha=0.6)
+    stats = [(level, stat) for level in levels for stat in ("min", "mean")]
+    fig, ax = plt.subplots(figsize=(12, 3.6))
+    w = words()
+    if small:
+        for j, (level, stat) in enumerate(stats):
+            for i, (g, part) in enumerate(groups):
+                vals = _num(part[f"{level}_{stat}"])
+                x0 = j + (i - (len(groups) - 1) / 2) * (0.7 / len(groups))
+                xs = [x0 + d for d in _spread(len(vals), 0.25 / len(groups))]
+                colour = GROUP_COLOURS[i % 10] if sweep else level_colour(level)
+                ax.scatter(xs, list(vals), s=30, color=colour, edgecolor="black", lw=0.5, zorder=3,
+                           alpha=0.55 if stat == "min" and not sweep else 1.0,
+                           label=g if (sweep and j == 0) else None)
+                if len(vals):
+                    med = float(vals.median())
+                    ax.plot([x0 - 0.3 / len(groups), x0 + 0.3 / len(groups)], [med, med], color="black", lw=1.4)
+        ax.set_xticks(range(len(stats)), [f"{level.upper()} {stat}" for level, stat in stats])
+        if sweep:
+            ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0), frameon=False, title="setting")
+    else:
+        data = [_num(ok[f"{level}_{stat}"]).tolist() for level, stat in stats]
+        if any(data):
+            bp = ax.boxplot([d if d else [float("nan")] for d in data],
+                            tick_labels=[f"{level.upper()} {stat}" for level, stat in stats], patch_artist=True,
+                            widths=0.55)
+            for patch, (level, stat) in zip(bp["boxes"], stats):
+                patch.set_facecolor(level_colour(level))
+                patch.set_alpha(0.45 if stat == "min" else 0.85)
     ax.set_ylim(-0.03, 1.05)
     ax.set_ylabel("score over TOR -> lane change")
     fig.tight_layout()
-    out.append((f"Awareness {', '.join(l.upper() for l in levels)} between the TOR and the lane change, "
-                "across drives", _png(fig)))
+    notes = [w.level(level, "note") for level in levels if w.level(level, "note")]
+    out.append((f"Awareness {', '.join(w.level_name(l) for l in levels)} between the TOR and the lane change, "
+                f"across drives{' per setting' if sweep else ''} (the lowest and the mean in that window; "
+                f"{'a dot per drive, the bar: the median' if small else 'boxes: quartiles'}). "
+                + " ".join(notes), _png(fig)))
 
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 3.6), gridspec_kw={"width_ratios": [2, 1]})
-    totals = Counter()
-    for js in ok["divergence_kinds"].dropna():
-        try:
-            totals.update(json.loads(js))
-        except (TypeError, json.JSONDecodeError):
-            pass
-    kinds = sorted(k for k in totals if totals[k])
+    per_group = []
+    for g, part in groups:
+        totals = Counter()
+        for js in part["divergence_kinds"].dropna():
+            try:
+                totals.update(json.loads(js))
+            except (TypeError, json.JSONDecodeError):
+                pass
+        per_group.append(totals)
+    kinds = sorted({k for t in per_group for k in t if t[k]})
     if kinds:
-        drives_with = [int((_num(ok[f"div_{k}"]) > 0).sum()) if f"div_{k}" in ok else 0 for k in kinds]
-        y = range(len(kinds))
-        ax1.barh(list(y), [totals[k] for k in kinds], height=0.6, color=[DIV_COLOURS.get(k, "#999") for k in kinds])
+        height = 0.7 / len(groups)
+        for i, ((g, part), totals) in enumerate(zip(groups, per_group)):
+            ys = [y + (i - (len(groups) - 1) / 2) * height for y in range(len(kinds))]
+            colours = [DIV_COLOURS.get(k, "#999") for k in kinds] if not sweep else GROUP_COLOURS[i % 10]
+            ax1.barh(ys, [totals[k] for k in kinds], height=height * 0.9, color=colours, label=g)
+            for y, k in zip(ys, kinds):
+                n_d = int(part.loc[_num(part[f"div_{k}"]).loc[lambda v: v > 0].index, "drive"].nunique()) \
+                    if f"div_{k}" in part else 0
+                ax1.text(totals[k], y, f"  {totals[k]} ({n_d} drive{'s' if n_d != 1 else ''})", va="center",
+                         fontsize=7 if sweep else 8)
         ax1.set_ylim(max(len(kinds), 4) - 0.5, -0.5)
-        ax1.set_yticks(list(y), kinds)
-        for i, (k, n_d) in enumerate(zip(kinds, drives_with)):
-            ax1.text(totals[k], i, f"  {totals[k]} ({n_d} drives)", va="center", fontsize=8)
-        ax1.set_xlabel("distinct divergences between TOR and lane change (all drives)")
+        ax1.set_yticks(list(range(len(kinds))), [k.replace("_", " ") for k in kinds])
+        ax1.set_xlabel("distinct divergences between TOR and lane change" + (" (per setting)" if sweep else " (all drives)"))
+        if sweep:
+            ax1.legend(fontsize=7, loc="lower right", frameon=False, title="setting")
     else:
         ax1.text(0.5, 0.5, "no divergences", transform=ax1.transAxes, ha="center", va="center", color="#777")
-    proj = ok["lane_change_in_projection"].dropna().astype(bool) if "lane_change_in_projection" in ok else []
-    n_yes = int(sum(proj))
-    n_no = len(proj) - n_yes
-    n_none = len(ok) - len(proj)
-    ax2.bar(["in\nprojection", "not in\nprojection", "no lane\nchange"], [n_yes, n_no, n_none],
-            color=["#2ca02c", "#d62728", "#bbbbbb"])
+    cats = ["in\nprojection", "not in\nprojection", "no lane\nchange"]
+    width = 0.8 / len(groups)
+    for i, (g, part) in enumerate(groups):
+        proj = part["lane_change_in_projection"].dropna().astype(bool) if "lane_change_in_projection" in part else []
+        n_yes = int(sum(proj))
+        counts = [n_yes, len(proj) - n_yes, len(part) - len(proj)]
+        xs = [x + (i - (len(groups) - 1) / 2) * width for x in range(3)]
+        ax2.bar(xs, counts, width=width * 0.9, label=g,
+                color=GROUP_COLOURS[i % 10] if sweep else ["#2ca02c", "#d62728", "#bbbbbb"])
+    ax2.set_xticks(range(3), cats)
     ax2.set_ylabel("take-overs")
     ax2.yaxis.set_major_locator(MaxNLocator(integer=True))
     ax2.set_title("executed lane change vs. world projection", fontsize=9)
     fig.tight_layout()
-    out.append(("Divergence kinds and the executed lane change", _png(fig)))
+    out.append(("Divergence kinds and the executed lane change" + (" per setting" if sweep else ""), _png(fig)))
     return out
 
 
@@ -567,10 +759,14 @@ img{max-width:100%;display:block;margin:6px 0 2px}figure{margin:10px 0}figcaptio
 .kv{display:flex;flex-wrap:wrap;gap:6px 18px;font-size:13px}.kv span b{color:#000}
 .frame{display:flex;gap:14px;align-items:flex-start}.frame figure{flex:0 0 68%}.causes{font-size:12px}
 .causes ol{padding-left:18px;margin:4px 0}.causes li{margin-bottom:6px}.why{color:#444}h4{font-size:13px;margin:14px 0 4px}
+.scroll{overflow-x:auto;max-width:100%}details{color:#666;font-size:11px}summary{cursor:pointer}code{font-size:11px}
+.legend{font-size:13px;background:#fafafa;border:1px solid #e4e4e4;padding:4px 14px;margin:12px 0}
+.pair{display:flex;gap:12px;align-items:flex-start}.pair figure{flex:1 1 0;min-width:0}
+.legend dt{font-weight:bold;margin-top:6px}.legend dd{margin:2px 0 4px 16px}
 """
 
 _TABLE_COLS = [
-    ("drive", "drive"), ("status", "status"), ("frames", "frames"), ("tor_t", "TOR t [s]"),
+    ("drive", "drive"), ("setting", "setting"), ("status", "status"), ("frames", "frames"), ("tor_t", "TOR t [s]"),
     ("takeover_time", "take-over [s]"), ("lane_change_time", "lane change [s]"),
     ("left_lane_fixation_time", "left-lane fix. [s]"), ("relevant_fixated", "relevant fixated"),
     ("relevant_vehicles", "relevant"), ("<levels>", ""),
@@ -597,20 +793,30 @@ def _summary_table(summary) -> str:
     levels = sorted(c[:-5] for c in summary.columns if c.endswith("_mean") and f"{c[:-5]}_min" in summary.columns)
     cols = []
     for c, t in _TABLE_COLS:   # every score level of the KB: a mean column each
+        if c == "setting" and c not in summary.columns:
+            continue
         cols.extend([(f"{level}_mean", f"{level.upper()} mean") for level in levels] if c == "<levels>" else [(c, t)])
-    head = "".join(f'<th class="{"l" if c in ("drive", "status", "error") else ""}">{html.escape(t)}</th>'
-                   for c, t in cols)
+    left = ("drive", "setting", "status", "error")
+    head = "".join(f'<th class="{"l" if c in left else ""}">{html.escape(t)}</th>' for c, t in cols)
     body = []
     for _, row in summary.iterrows():
         cls = ' class="err"' if row.get("status") != "ok" else ""
-        tds = "".join(f'<td class="{"l" if c in ("drive", "status", "error") else ""}">{_cell(row.get(c))}</td>'
-                      for c, _ in cols)
+        tds = "".join(f'<td class="{"l" if c in left else ""}">{_cell(row.get(c))}</td>' for c, _ in cols)
         body.append(f"<tr{cls}>{tds}</tr>")
     return f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
 
 
 def _img(b64: str, alt: str) -> str:
     return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{b64}">'
+
+
+def _levels_caption(assessments: list[dict]) -> str:
+    w = words()
+    levels = sorted({level for a in assessments for level in sv.scores(a)})
+    text = ", ".join(w.level_name(level) for level in levels) + " per frame (see What the numbers mean)."
+    blank = [level for level in levels if any((a.get("awareness") or {}).get(level) is None for a in assessments)]
+    notes = [w.level(level, "note") for level in blank if w.level(level, "note")]
+    return " ".join([text, *notes])
 
 
 def _drive_section(drive: dict, records: list[dict] | None = None, on_map: dict | None = None) -> str:
@@ -627,12 +833,15 @@ def _drive_section(drive: dict, records: list[dict] | None = None, on_map: dict 
               ("TOR → lane change", row.get("lane_change_time"), "s"), ("lane change", lc, ""),
               ("in projection", row.get("lane_change_in_projection"), ""),
               ("first left-lane fixation", row.get("left_lane_fixation_time"), "s"),
-              ("relevant vehicles fixated", rel, ""), ("divergences", row.get("divergence_kinds"), "")]
+              ("relevant vehicles fixated", rel, ""),
+              ("distinct divergences TOR → lane change", divergence_line(row.get("divergence_kinds"))
+               if _cell(row.get("divergence_kinds")) else None, "")]
         parts.append('<div class="kv">' + "".join(
             f"<span>{html.escape(k)}: <b>{_cell(v)}</b> {u}</span>" for k, v, u in kv if _cell(v) != "") + "</div>")
     parts.append(f"<figure>{_img(plot_levels(assessments, rows, f'{name}: awareness over time'), f'{name} levels')}"
-                 "<figcaption>L1 perception, L2 interpretation, L3 projection per frame; below, the divergences "
-                 "per frame by kind. Shaded: the window TOR → lane change.</figcaption></figure>")
+                 f"<figcaption>{html.escape(_levels_caption(assessments))} Below: the divergences per frame by "
+                 "kind, and what the HMI pointed at (the attention target). Shaded: the window TOR → lane "
+                 "change.</figcaption></figure>")
     parts.append(f"<h4>What the HMI would show</h4>{_timeline_html(assessments)}")
     for row in rows:
         for label, a, png in plot_birdseye(assessments, row, f"{name}: the road from above", records):
@@ -713,20 +922,24 @@ def build_report(results: str | os.PathLike, *, records: list[dict] | None = Non
     title = title or ("situ study report" if res["kind"] == "batch" else "situ drive report")
     n_drives = summary["drive"].nunique()
     n_failed = summary.loc[summary["status"] != "ok", "drive"].nunique()
+    from .report_sweep import is_sweep, settings_of, sweep_section
+
+    sweep_meta = f" × {len(settings_of(summary))} settings" if is_sweep(summary) else ""
     out = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
            f"<title>{html.escape(title)}</title><style>{_CSS}</style></head><body>",
            f"<h1>{html.escape(title)}</h1>",
-           f'<p class="meta">{html.escape(str(results))} · {n_drives} drive(s), {n_failed} failed, '
+           f'<p class="meta">{html.escape(str(results))} · {n_drives} drive(s){sweep_meta}, {n_failed} failed, '
            f"{len(summary)} take-over row(s)</p>"]
+    levels = sorted(c[:-5] for c in summary.columns if c.endswith("_mean") and f"{c[:-5]}_min" in summary.columns)
+    out.append(legend_html(levels))
+    if res["kind"] == "batch":    # a sweep's comparison of its settings comes first
+        out.append(sweep_section(summary, res["dir"]))   # "" for a batch without a sweep
     out.append("<h2>Summary</h2>")
     out.append(_summary_table(summary))
     if res["kind"] == "batch":
         out.append("<h2>Across drives</h2>")
         for caption, png in plot_distributions(summary):
             out.append(f"<figure>{_img(png, caption)}<figcaption>{html.escape(caption)}</figcaption></figure>")
-        from .report_sweep import sweep_section
-
-        out.append(sweep_section(summary, res["dir"]))   # "" for a batch without a sweep
     out.append("<h2>Drives</h2>")
     names = list(res["drives"])
     shown = names[:max_drives] if max_drives >= 0 else names

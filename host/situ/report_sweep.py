@@ -20,6 +20,8 @@ import os
 from pathlib import Path
 from typing import Any
 
+SMALL_N = 10    # at most this many take-overs per setting: dots and the median, not a box
+
 
 def is_sweep(summary) -> bool:
     return "setting" in summary.columns and summary["setting"].notna().any()
@@ -95,7 +97,7 @@ def sweep_table(summary, results_dir: str | os.PathLike) -> tuple[list[str], lis
             row[f"{level.upper()} mean"] = _mean(ok[f"{level}_mean"].tolist())
         row["take-over [s]"] = _mean(ok["takeover_time"].tolist())
         row["left-lane fix. [s]"] = _mean(ok["left_lane_fixation_time"].tolist())
-        row["divergences"] = _mean(ok["divergences"].astype("float64").tolist())
+        row["divergences per drive"] = _mean(ok["divergences"].astype("float64").tolist())
         row["_l1_at_tor"] = [at_tor[k].get("l1") for k in tors if k in at_tor]
         rows.append(row)
     columns = [c for c in (rows[0] if rows else {}) if not c.startswith("_")]
@@ -113,16 +115,26 @@ def plot_sweep(rows: list[dict[str, Any]], levels: list[str]) -> list[tuple[str,
     fig, ax = plt.subplots(figsize=(min(width, 14.0), 3.6))
     data = [[v for v in r["_l1_at_tor"] if v is not None] for r in rows]
     if any(data):
-        ax.boxplot([d if d else [float("nan")] for d in data], tick_labels=labels, widths=0.5)
+        if max(len(d) for d in data) > SMALL_N:
+            ax.boxplot([d if d else [float("nan")] for d in data], tick_labels=labels, widths=0.5)
+        else:       # few take-overs: a dot each and the median, not a box of three points
+            ax.set_xticks(range(1, len(rows) + 1), labels)
+            for i, d in enumerate(data, 1):
+                if d:
+                    med = sorted(d)[len(d) // 2] if len(d) % 2 else sum(sorted(d)[len(d) // 2 - 1:len(d) // 2 + 1]) / 2
+                    ax.plot([i - 0.2, i + 0.2], [med, med], color="black", lw=1.4, zorder=2)
         for i, d in enumerate(data, 1):
-            ax.scatter([i] * len(d), d, s=12, color=level_colour("l1"), zorder=3, alpha=0.8)
+            xs = [i + (-0.12 + 0.24 * k / (len(d) - 1) if len(d) > 1 else 0.0) for k in range(len(d))]
+            ax.scatter(xs, d, s=30, color=level_colour("l1"), edgecolor="black", lw=0.5, zorder=3)
+        ax.set_xlim(0.4, len(rows) + 0.6)
     else:
         ax.text(0.5, 0.5, "no take-over request", transform=ax.transAxes, ha="center", va="center", color="#777")
     ax.set_ylim(-0.03, 1.05)
     ax.set_ylabel("L1 at the TOR")
     ax.tick_params(axis="x", labelsize=7)
     fig.tight_layout()
-    out.append(("L1 (perception) at the take-over request, per setting (a dot per take-over)", _png(fig)))
+    out.append(("L1 (perception) at the take-over request, per setting (a dot per take-over; the bar or the box: "
+                "the median)", _png(fig)))
 
     fig, ax = plt.subplots(figsize=(min(width, 14.0), 3.6))
     n = max(len(levels), 1)
@@ -151,11 +163,12 @@ def sweep_section(summary, results_dir: str | os.PathLike) -> str:
     body = "".join(
         "<tr>" + "".join(f'<td class="{"l" if c == "setting" else ""}">{_fmt(r.get(c))}</td>' for c in columns)
         + "</tr>" for r in rows)
-    parts = ["<h2>Parameter sweep</h2>",
+    parts = ["<h2>Parameter sweep: the settings compared</h2>",
              f'<p class="meta">{len(rows)} settings of '
              f'{html.escape(", ".join(c[2:] for c in summary.columns if c.startswith("c_")))}; '
              "means over the take-overs of the drives that were assessed</p>",
              f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"]
-    for caption, png in plot_sweep(rows, _levels(summary)):
-        parts.append(f"<figure>{_img(png, caption)}<figcaption>{html.escape(caption)}</figcaption></figure>")
+    parts.append('<div class="pair">' + "".join(
+        f"<figure>{_img(png, caption)}<figcaption>{html.escape(caption)}</figcaption></figure>"
+        for caption, png in plot_sweep(rows, _levels(summary))) + "</div>")
     return "\n".join(parts)

@@ -20,8 +20,12 @@ from pathlib import Path
 
 from .report import _plt, _png   # the report's figure style
 
-_CSS = ("body{font-family:system-ui,sans-serif;margin:2em;max-width:72em}table{border-collapse:collapse}"
-        "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}th{background:#f4f4f4}"
+# The table fits a 1400 px window: small type, headers that wrap at their underscores, and a
+# scroll bar of its own (never the page's) for a grid of many constants.
+_CSS = ("body{font-family:system-ui,sans-serif;margin:2em;max-width:72em}table{border-collapse:collapse;"
+        "font-size:12px}.scroll{overflow-x:auto;max-width:100%}"
+        "td,th{border:1px solid #ccc;padding:2px 5px;text-align:right}th{background:#f4f4f4;"
+        "max-width:7em;word-break:normal;overflow-wrap:anywhere;vertical-align:bottom}"
         "figure{display:inline-block;margin:0 1em 1em 0}figcaption{font-size:90%;color:#444}")
 
 
@@ -117,14 +121,15 @@ def plot_fit(fit: list[dict]) -> str | None:
 
 
 def _table(rows: list[dict], columns: list[str]) -> str:
-    head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
+    # a header breaks at its underscores ("error_<wbr>precision"), so narrow columns stay narrow
+    head = "".join(f"<th>{'_<wbr>'.join(html.escape(part) for part in c.split('_'))}</th>" for c in columns)
 
     def cell(v):
         x = _num(v)
         return f"{x:.3f}" if x is not None and v not in ("", None) and "." in str(v) else html.escape(str(v or ""))
 
     body = "".join("<tr>" + "".join(f"<td>{cell(r.get(c))}</td>" for c in columns) + "</tr>" for r in rows)
-    return f"<table><tr>{head}</tr>{body}</table>"
+    return f'<div class="scroll"><table><tr>{head}</tr>{body}</table></div>'
 
 
 def section(summary: str | os.PathLike, freezes: str | os.PathLike | None = None,
