@@ -109,7 +109,10 @@ def test_event_labels_never_overlap():
         for b in boxes[i + 1:]:
             assert not a.overlaps(b), "two event labels overlap"
     legend = [t.get_text() for t in ax.get_legend().get_texts()]
-    assert "L3 (gaps: no task)" in legend   # L3 without a task is shown as such, not as 1.0
+    # L3 without a task is shown as blank, in the words of kb/messages/en.ini, not as 1.0
+    w = report.words()
+    assert f"{w.level_name('l3')} (blank: {w.level('l3', 'blank')})" in legend
+    assert "L3 projection (blank: no lane change to project)" in legend
 
 
 def _birdseye_assessment():
@@ -223,3 +226,132 @@ def test_report_refuses_a_missing_output_directory(one_drive, tmp_path):
     with pytest.raises(ValueError, match="no such directory"):
         report.write_report(one_drive, out)
     assert not out.parent.exists()
+
+
+# --------------------------------------------------------------------------- reports a researcher reads without us
+
+
+def test_the_report_says_what_the_numbers_mean(one_drive):
+    html = report.build_report(one_drive)
+    legend = html[html.index("What the numbers mean"):html.index("<h2>Summary")]
+    # Endsley's levels as the paper names them, each with what situ measures
+    for name, words in (("L1 perception", "looked at"), ("L2 interpretation", "gaps"),
+                        ("L3 projection", "lane changes")):
+        assert name in legend and words in legend
+    assert "the environment that build the current situation are perceived" in legend    # the paper's words
+    assert "L3 exists only while there is a lane change to make" in legend              # why it is blank / 0
+    assert "gaps: no task" not in html
+
+
+def _divergence(message, kind, element, *causes):
+    return {"kind": kind, "element": element, "priority": 60, "message": message, "because": list(causes)}
+
+
+def test_causes_in_plain_words_under_the_hmi_message():
+    a = {"awareness": {"divergences": [
+        _divergence("Car c8 behind you on the left lane — not seen yet", "unperceived_vehicle", "c8",
+                    {"kind": "never_fixated", "in_range_for": 12.6, "position": "behind", "side": "left",
+                     "since": 0.2, "type": "car"}),
+        _divergence(None, "impossible_lane_change", "change_lane(-3,-2,behind(v2))",
+                    {"kind": "location_taken", "direction": "left", "from_lane": -3, "to_lane": -2, "vehicle": "v2"}),
+        _divergence(None, "a_kind_of_a_rule", "v9", {"kind": "some_new_cause", "gap_m": 1.25, "side": "left"}),
+    ]}}
+    html = report._causes_html(a)
+    items = html.split("<li>")[1:]
+    assert items[0].startswith("<b>Car c8 behind you on the left lane — not seen yet</b>")   # the message first
+    assert "why: the driver has not looked at it since it appeared (0.2 s), and it has been in range for 12.6 s" \
+        in items[0]
+    assert "why: changing from lane -3 to lane -2 (to the left): v2 is where the driver would go" in items[1]
+    assert "<b>impossible lane change: lane change -3 → -2</b>" in items[1]     # no message: the kind in words
+    # a cause no line of [causes] knows: its name and details in words ([words]: side.left)
+    assert "why: some new cause (gap m 1.2, side on the left lane)" in items[2]
+    for item in items:   # the KB's terms only inside the details element
+        plain, details = item.split("<details>")
+        assert "_" not in plain.replace("&#x27;", "") and "change_lane(" not in plain
+        assert "<summary>KB terms</summary>" in details
+    assert "never_fixated" in items[0].split("<details>")[1] and "change_lane(-3,-2,behind(v2))" in items[1]
+
+
+def test_the_attention_target_over_the_drive():
+    def frame(t, target):
+        return {"t": t, "awareness": {"attention_target": target, "l1": 1.0, "levels": ["l1"]}}
+
+    frames = [frame(0.0, None), frame(0.1, "v1"), frame(0.2, "v1"), frame(0.3, "gap(a,b)"), frame(0.4, None)]
+    assert report.attention_timeline(frames) == [{"from": 0.1, "to": 0.3, "target": "v1"},
+                                                 {"from": 0.3, "to": 0.4, "target": "gap(a,b)"}]
+    fig = report.levels_figure(frames, [], "targets")
+    rows = [t.get_text() for t in fig.axes[2].get_yticklabels()]
+    assert rows == ["v1", "gap a–b"]      # a row per target, in words, under the levels
+    bars = fig.axes[2].collections
+    assert len(bars) == 2
+
+
+def test_a_drives_divergence_counts_are_a_readable_line():
+    assert report.divergence_line('{"forgotten_vehicle": 1, "phantom_gap": 2}') == "2 phantom gap, 1 forgotten vehicle"
+    assert report.divergence_line("{}") == "none"
+
+
+def _figures(monkeypatch):
+    figs = []
+    monkeypatch.setattr(report, "_png", lambda fig: figs.append(fig) or "")
+    return figs
+
+
+def test_a_small_study_shows_each_drive_as_a_point(monkeypatch):
+    rows = [{**batch._empty_row(), "drive": f"d{i}", "path": "x", "status": "ok", "takeover_time": 2.0 + i,
+             "lane_change_time": 4.0 + i, "left_lane_fixation_time": 1.0, "l1_min": 0.2, "l1_mean": 0.5 + i / 10,
+             "divergence_kinds": "{}"} for i in range(3)]
+    figs = _figures(monkeypatch)
+    report.plot_distributions(batch.summary_frame(rows))
+    timing = figs[0]
+    for ax in timing.axes:
+        assert not [p for p in ax.patches if p.get_height() > 0.0]                 # no histogram bars
+        assert sum(len(c.get_offsets()) for c in ax.collections) == 3              # a point per drive
+        assert ax.get_title(loc="left").startswith("n=3 drives, median")           # above the plot, not on it
+        assert not [t for t in ax.texts if "median" in t.get_text()]
+    assert sorted(t.get_text() for t in timing.axes[0].texts) == ["d0", "d1", "d2"]   # which drive each is
+    assert not figs[1].axes[0].patches                                              # no boxes of three points
+    assert sum(len(c.get_offsets()) for c in figs[1].axes[0].collections) == 3 * 2  # L1 min and mean, a point each
+
+
+def test_many_drives_get_a_histogram(monkeypatch):
+    rows = [{**batch._empty_row(), "drive": f"d{i}", "path": "x", "status": "ok", "takeover_time": 2.0 + i % 5,
+             "divergence_kinds": "{}"} for i in range(report.SMALL_N + 5)]
+    figs = _figures(monkeypatch)
+    report.plot_distributions(batch.summary_frame(rows))
+    assert [p for p in figs[0].axes[0].patches if p.get_height() > 0.0]
+    assert figs[0].axes[0].get_title(loc="left").startswith(f"n={report.SMALL_N + 5} drives")
+
+
+def test_road_view_labels_are_readable():
+    a = _birdseye_assessment()
+    fig = report.birdseye_figure([a], {"tor_t": 0.3}, "test", None)
+    texts = [t for t in fig.axes[0].texts if t.get_text().strip()]
+    assert texts and all(t.get_fontsize() >= 9 for t in texts)
+    assert "the HMI points at: gap a–b" in fig.axes[0].get_title(loc="left")
+
+
+def test_the_sagat_page_fits_a_1400_px_window(tmp_path):
+    """The SAGAT page's table, with every column `situ sagat score` writes, in a 1400 px browser
+    window: the page needs no horizontal scrolling."""
+    import shutil
+    import subprocess
+
+    from situ import sagat, sagat_report
+
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium is None:
+        pytest.skip("no chromium (CI installs it: .ci/run)")
+    columns = sagat.SUMMARY_COLUMNS + sagat.EXTRA_COLUMNS
+    rows = [{c: (f"participant_{p:02d}" if c == "participant" else 0.123456) for c in columns} for p in range(4)]
+    summary = tmp_path / "summary.csv"
+    sagat.write_csv(summary, rows, columns)
+    page = sagat_report.write_page(tmp_path / "sagat.html", summary)
+    probe = tmp_path / "probe.html"
+    probe.write_text(page.read_text(encoding="utf-8").replace(
+        "</body>", "<script>document.title=document.documentElement.scrollWidth</script></body>"), encoding="utf-8")
+    done = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+                           "--window-size=1400,1000", f"--user-data-dir={tmp_path / 'chromium'}", "--dump-dom",
+                           probe.as_uri()], capture_output=True, text=True, timeout=120)
+    title = re.search(r"<title>(\d+)</title>", done.stdout)
+    assert title and int(title.group(1)) <= 1400, done.stdout[:300]

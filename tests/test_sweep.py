@@ -108,3 +108,28 @@ def test_sweep_names_must_be_kb_constants(tmp_path, capsys):
                  "--sweep", "retention_ms=1000,2000", "-c", "retention_ms=3000"]) == 2
     assert "-c and --sweep" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+def test_the_sweep_report_shows_the_settings_first_and_on_every_row(sweep, monkeypatch):
+    from situ import report
+
+    html = report.build_report(sweep["out"], max_drives=0)
+    assert html.index("<h2>Parameter sweep: the settings compared</h2>") < html.index("<h2>Summary</h2>") \
+        < html.index("<h2>Across drives</h2>")
+    table = html[html.index("<h2>Summary</h2>"):html.index("<h2>Across drives</h2>")]
+    assert '<th class="l">setting</th>' in table
+    for setting in SETTINGS:      # 3 drives under each setting: each row says its setting
+        assert table.count(f'<td class="l">{setting}</td>') == 3
+    assert "3 drive(s) × 4 settings" in html
+
+    figs = []
+    monkeypatch.setattr(report, "_png", lambda fig: figs.append(fig) or "")
+    report.plot_distributions(pd.read_parquet(sweep["out"] / "summary.parquet"))
+    timing = figs[0].axes[0]
+    # a row per setting, and each counts its 2 assessed drives (not 8 runs of them)
+    assert [t.get_text() for t in timing.get_yticklabels()] == SETTINGS
+    lines = timing.get_title(loc="left").splitlines()
+    assert len(lines) == len(SETTINGS)
+    assert all(line.startswith(f"{s}: n=2 drives, median ") for line, s in zip(lines, SETTINGS)), lines
+    legend = [t.get_text() for t in figs[1].axes[0].get_legend().get_texts()]
+    assert legend == SETTINGS      # the levels plot: a colour per setting
