@@ -84,7 +84,7 @@ def test_the_report_compares_the_settings(sweep):
     assert all(r["L1 at TOR"] is not None and 0.0 <= r["L1 at TOR"] <= 1.0 for r in rows)
     assert all(len(r["_l1_at_tor"]) == 2 for r in rows)
     section = sweep_section(summary, sweep["out"])
-    assert "<h2>Parameter sweep</h2>" in section and section.count("<img") == 2
+    assert "<h2>Parameter sweep: the settings compared</h2>" in section and section.count("<img") == 2
     assert all(s in section for s in SETTINGS)
     plain = batch.summary_frame([{**batch.error_row("x", "x", "e")}])
     assert sweep_section(plain, sweep["out"]) == ""
@@ -108,3 +108,28 @@ def test_sweep_names_must_be_kb_constants(tmp_path, capsys):
                  "--sweep", "retention_ms=1000,2000", "-c", "retention_ms=3000"]) == 2
     assert "-c and --sweep" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+def test_the_sweep_report_shows_the_settings_first_and_on_every_row(sweep, monkeypatch):
+    from situ import report
+
+    html = report.build_report(sweep["out"], max_drives=0)
+    assert html.index("<h2>Parameter sweep: the settings compared</h2>") < html.index("<h2>Summary</h2>") \
+        < html.index("<h2>Across drives</h2>")
+    table = html[html.index("<h2>Summary</h2>"):html.index("<h2>Across drives</h2>")]
+    assert '<th class="l">setting</th>' in table
+    for setting in SETTINGS:      # 3 drives under each setting: each row says its setting
+        assert table.count(f'<td class="l">{setting}</td>') == 3
+    assert "3 drive(s) × 4 settings" in html
+
+    figs = []
+    monkeypatch.setattr(report, "_png", lambda fig: figs.append(fig) or "")
+    report.plot_distributions(pd.read_parquet(sweep["out"] / "summary.parquet"))
+    timing = figs[0].axes[0]
+    # a row per setting, and each counts its 2 assessed drives (not 8 runs of them)
+    assert [t.get_text() for t in timing.get_yticklabels()] == SETTINGS
+    lines = timing.get_title(loc="left").splitlines()
+    assert len(lines) == len(SETTINGS)
+    assert all(line.startswith(f"{s}: n=2 drives, median ") for line, s in zip(lines, SETTINGS)), lines
+    legend = [t.get_text() for t in figs[1].axes[0].get_legend().get_texts()]
+    assert legend == SETTINGS      # the levels plot: a colour per setting
