@@ -50,10 +50,10 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
 def main(argv: list[str] | None = None) -> int:
     from .isolated import KBError
 
-    from .paths import problem as output_problem
+    from .paths import problem as path_problem
 
     args = parse_args(argv)
-    problem = output_problem(args)   # every command's output paths, one rule, before any work
+    problem = path_problem(args)   # every command's path options (outputs, --answers): one rule, before any work
     if problem:
         print(problem, file=sys.stderr)
         return 2
