@@ -300,7 +300,8 @@ def test_situ_report_shows_the_sagat_section(study, scored, tmp_path):
     html = tmp_path / "report.html"
     assert main(["report", str(out), "--out", str(html), "--sagat", str(scored["path"])]) == 0
     text = html.read_text(encoding="utf-8")
-    assert "<h2>SAGAT freeze probes</h2>" in text and "sagat_score" in text
+    # the table's headers may break at their underscores (<wbr>: the page fits a 1400 px window)
+    assert "<h2>SAGAT freeze probes</h2>" in text and "sagat_score" in text.replace("<wbr>", "")
     assert main(["report", str(out), "--out", str(html), "--sagat", str(tmp_path / "none.csv")]) == 2
 
 
