@@ -87,6 +87,16 @@ The eye tracker's duration D (ms, rounded down) of the current fixation on E at 
 *%
 #defined fixation_time/3.
 
+%*! gaze_segment(S,Kind,Ms,T)
+A gaze stream's eye-movement segment S (1, 2, ... within frame T) since the previous frame: Kind is fixation or pursuit (the host's detector: I-VT fixations, pursuit between the fixation and the saccade velocity thresholds), lasting Ms ms (rounded down) of that time. Saccades, blinks and noise are no segments.
+*%
+#defined gaze_segment/4.
+
+%*! gaze_angle(S,E,A,T)
+The median angular distance A (millidegrees, rounded up) between the gaze rays of segment S and vehicle E's box, E at its positions interpolated between the previous frame and frame T.
+*%
+#defined gaze_angle/4.
+
 %*! automation_state(B,T)
 The ego automation is active (B = true) or not (B = false) at frame T, as sensed.
 *%

@@ -9,6 +9,7 @@
 #include "domain/free_space.lp".
 #include "ec/core.lp".
 #include "ec/epistemic.lp".
+#include "ec/gaze_events.lp".
 #include "tasks/takeover.lp".
 #include "tasks/lane_change.lp".
 #include "tasks/awareness.lp".
