@@ -107,6 +107,20 @@ class FixationTime(Predicate, name="fixation_time"):
     t = IntegerField
 
 
+class GazeSegment(Predicate, name="gaze_segment"):
+    number = IntegerField
+    kind = ConstantField          # fixation or pursuit
+    duration = IntegerField       # ms, rounded down
+    t = IntegerField
+
+
+class GazeAngle(Predicate, name="gaze_angle"):
+    number = IntegerField
+    id = StringField
+    angle = IntegerField          # millidegrees, rounded up
+    t = IntegerField
+
+
 class AutomationState(Predicate, name="automation_state"):
     value = ConstantField
     t = IntegerField
@@ -156,7 +170,7 @@ class Was(Predicate, name="was"):
 
 
 INPUT_PREDICATES = [Now, Step, Clock, Lane, LaneEndFact, AgainstReferenceLine, EgoFact, Entity, Dimension,
-                    Sensed, Predicted, RowNext, RowFirst, Fixation, FixationTime, AutomationState, TakeoverRequest,
+                    Sensed, Predicted, RowNext, RowFirst, Fixation, FixationTime, GazeSegment, GazeAngle, AutomationState, TakeoverRequest,
                     TimeUntilOddBoundary, CriticalityLevel, TakeoverReason, Audio, Indicator,
                     SpeedLimit, Was]
 _UNIFIER = SymbolPredicateUnifier(predicates=INPUT_PREDICATES)
@@ -278,6 +292,13 @@ def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
             out.append(Function("fixation", [sid, Number(ppm(fix[0])), T]))
             if fix[1] is not None:
                 out.append(Function("fixation_time", [sid, Number(ms_down(fix[1])), T]))
+
+    window = frame.gaze_window
+    if window is not None:   # a gaze stream's fixations and pursuits since the previous frame (situ.gaze)
+        for number, (kind, duration) in enumerate(window.segments, 1):
+            out.append(Function("gaze_segment", [N(number), Function(kind), Number(duration), T]))
+        for number, vid, mdeg in window.angles:
+            out.append(Function("gaze_angle", [N(number), S(vid), Number(mdeg), T]))
 
     present = {v.id for v in frame.vehicles}
     for m in memory:

@@ -188,6 +188,7 @@ class Frame:
     vehicles: tuple[Vehicle, ...]
     audio_signal: bool | None = None  # None: the input has no audio channel
     gaze: Gaze | None = None
+    gaze_window: Any = None           # situ.gaze.GazeWindow: the gaze stream since the previous frame
 
 
 # ---------------------------------------------------------------------------
@@ -314,6 +315,21 @@ class UnreadableRecord(dict):
 
     def __reduce__(self):   # picklable, for the isolated assessor's child process
         return (UnreadableRecord, (self.error,))
+
+
+class SkippedRecord(dict):
+    """Stands in a stream of records for a bad line that is no frame (a bad gaze sample, a gaze
+    stream that stopped: situ.gaze). Fed to an Assessor, it raises its FrameError without taking a
+    frame number, so skipping it loses nothing else."""
+
+    __slots__ = ("error",)
+
+    def __init__(self, error: FrameError):
+        super().__init__()
+        self.error = error
+
+    def __reduce__(self):   # picklable, for the isolated assessor's child process
+        return (SkippedRecord, (self.error,))
 
 
 def parse_road(record: dict, *, source: str = "<input>", on_unknown=unknown_on_stderr) -> Road:
@@ -457,7 +473,7 @@ def parse_frame(record: dict, *, source: str = "<input>", index: int = 0,
         gaze = Gaze(origin=check.vector(g["origin"], "gaze.origin", limit="position"), direction=direction)
 
     return Frame(index=index, t=t, ego=ego, automation=automation, vehicles=tuple(vehicles),
-                 audio_signal=audio, gaze=gaze)
+                 audio_signal=audio, gaze=gaze, gaze_window=getattr(record, "window", None))
 
 
 def _reason(check: _Checker, value: Any) -> str:

@@ -18,7 +18,7 @@ import clingo
 from .assessment import Assessment, drain
 from .config import Config
 from .facts import Symbols, frame_symbols
-from .frame import (Frame, FrameError, Road, UnknownField, is_road_record, parse_frame, parse_road,
+from .frame import (Frame, FrameError, Road, SkippedRecord, UnknownField, is_road_record, parse_frame, parse_road,
                     unknown_on_stderr)
 from .kb import check_consts
 from .memory import Memory
@@ -197,6 +197,8 @@ class Assessor:
     def _frame_of(self, record: dict, index: int | None = None) -> Frame | None:
         """The validated frame of a record, or None for the road line (which sets the road).
         `index`: the frame's number (see feed); by default the next one."""
+        if isinstance(record, SkippedRecord):   # a bad gaze sample: no frame (situ.gaze)
+            raise record.error
         if is_road_record(record):
             if self.frames_seen:
                 raise FrameError(self.source, self.frames_seen, "road", "the road line must come before the frames")

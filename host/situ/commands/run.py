@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 
@@ -21,6 +22,7 @@ def register(sub) -> None:
                    help="language of the divergences' messages (kb/messages/LANG.ini: en, de; default en)")
     p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
                    help="override a KB #const, e.g. -c fixation_threshold=70 (repeatable)")
+    add_gaze_arguments(p)
     p.add_argument("--out-bag", help="also write the assessments as a ROS bag (.bag: ROS 1; a directory or .mcap: ROS 2)")
     p.add_argument("--mcap", help="also write a Foxglove MCAP replay (scene boxes and the assessment)")
     from ..sinks.foxglove_live import add_arguments as add_live_arguments
@@ -33,6 +35,38 @@ def register(sub) -> None:
                    help="also replace the child process as soon as its resident memory passes MB "
                         "(big scenes intern ~1.2 MB of symbols per frame at 200 vehicles)")
     p.set_defaults(func=run)
+
+
+def add_gaze_arguments(p) -> None:
+    """The options of a gaze stream (docs/FORMATS.md, "Gaze samples")."""
+    p.add_argument("--gaze", metavar="FILE",
+                   help="gaze samples of their own, merged with the recording by time: situ's gaze sample lines, "
+                        "a Pupil Labs Core gaze_positions.csv or Tobii Pro SDK gaze data (JSON lines)")
+    p.add_argument("--gaze-format", default="auto", choices=("auto", "situ", "pupil", "tobii"),
+                   help="the format of --gaze FILE (default: from its name and first line)")
+    p.add_argument("--gaze-offset", type=float, default=0.0, metavar="S",
+                   help="a tracker's export: the recording time (s) of its first sample (default 0)")
+    p.add_argument("--tracker-pose", metavar="X,Y,Z,ROLL,PITCH,YAW",
+                   help="a tracker's export: its frame in the ego car's (m, rad); default: docs/FORMATS.md")
+    p.add_argument("--gaze-param", action="append", default=[], metavar="NAME=VALUE",
+                   help="an eye-movement detection threshold, e.g. fixation_velocity=30 (docs/FORMATS.md)")
+
+
+def gaze_options(args) -> dict:
+    """read_records' gaze keywords from the command line (raises ValueError)."""
+    from ..eye_movements import GazeSettings
+    pose = None
+    if args.tracker_pose:
+        try:
+            pose = tuple(float(v) for v in args.tracker_pose.split(","))
+        except ValueError:
+            pose = ()
+        if len(pose) != 6 or not all(math.isfinite(v) for v in pose):
+            raise ValueError(f"--tracker-pose {args.tracker_pose}: expected six numbers X,Y,Z,ROLL,PITCH,YAW")
+    if args.gaze is not None and not Path(args.gaze).is_file():
+        raise ValueError(f"--gaze {args.gaze}: no such file")
+    return {"gaze": args.gaze, "gaze_format": args.gaze_format, "gaze_offset": args.gaze_offset,
+            "tracker_pose": pose, "gaze_settings": GazeSettings.from_items(args.gaze_param)}
 
 
 def positive_ms(text: str) -> float:
@@ -135,6 +169,7 @@ def run(args) -> int:
 
     try:
         config = Config(consts=parse_consts(args.const), budget_ms=args.budget_ms, language=args.lang)
+        gaze = gaze_options(args)
     except ValueError as err:
         print(f"situ: {err}", file=sys.stderr)
         return 2
@@ -155,7 +190,9 @@ def run(args) -> int:
 
     def on_skip(err):
         skipped.append(err)
-        print(f"situ: skipped bad frame: {err}", file=sys.stderr)
+        from ..gaze import is_gaze_error
+        what = "gaze data" if is_gaze_error(err) else "bad frame"
+        print(f"situ: skipped {what}: {err}", file=sys.stderr)
 
     try:
         out = open(args.out, "w", encoding="utf-8") if args.out else sys.stdout
@@ -168,7 +205,7 @@ def run(args) -> int:
     try:
         sinks = open_sinks(args)
         # an unreadable line stands in the stream for its frame: skipped, it keeps the numbering
-        records = _Roads(unreadable_as_records(read_records(args.recording)), sinks)
+        records = _Roads(unreadable_as_records(read_records(args.recording, **gaze)), sinks)
         for record, assessment, text in assessed_records(records, source=args.recording, config=config,
                                                          skip_bad=args.skip_bad, on_skip=on_skip,
                                                          recycle_every=args.recycle_every or None,
@@ -199,8 +236,12 @@ def run(args) -> int:
         if out is not sys.stdout:
             out.close()
     summary = f"situ: {plural(frames, 'frame')} assessed"
-    if skipped:
-        summary += f", {plural(len(skipped), 'bad frame')} skipped"
+    from ..gaze import is_gaze_error
+    bad_gaze = sum(1 for err in skipped if is_gaze_error(err))
+    if len(skipped) > bad_gaze:
+        summary += f", {plural(len(skipped) - bad_gaze, 'bad frame')} skipped"
+    if bad_gaze:
+        summary += f", {plural(bad_gaze, 'gaze data problem')} skipped"
     if late:
         summary += f", {late} late (stale)"
     print(summary, file=sys.stderr)

@@ -11,14 +11,29 @@ from pathlib import Path
 from typing import Iterable, Iterator
 
 from ..frame import FrameError, UnreadableRecord, is_assessment_record, is_frame_record, is_road_record
-from .jsonl import read_jsonl_records
+from .jsonl import JsonlRecords, read_jsonl_records
 
 #: What a file holds (see file_kind).
 RECORDING, ASSESSMENTS = "recording", "assessments"
 
 
-def read_records(path: str | Path) -> Iterator[dict]:
-    """The records of a recording, whatever its kind (chosen by its name)."""
+def read_records(path: str | Path, gaze: str | Path | None = None, *, gaze_format: str = "auto",
+                 gaze_settings=None, tracker_pose=None, gaze_offset: float = 0.0) -> Iterator[dict]:
+    """The records of a recording, whatever its kind (chosen by its name). The gaze sample lines of
+    a JSON-lines recording, and those of a gaze file (`gaze`: situ's gaze sample lines or a tracker's
+    export, situ.trackers), merged by time, become GazeFrames (situ.gaze)."""
+    records = _read_records(path)
+    if gaze is None and not isinstance(records, JsonlRecords):
+        return records
+    from ..gaze import GazeStream
+    samples = None
+    if gaze is not None:
+        from ..trackers import read_gaze_file
+        samples = read_gaze_file(gaze, gaze_format, tracker_pose=tracker_pose, offset=gaze_offset)
+    return GazeStream(records, samples, settings=gaze_settings)
+
+
+def _read_records(path: str | Path) -> Iterator[dict]:
     p = Path(path)
     name = p.name.lower()
     if p.is_file() and not name.endswith((".bag", ".mcap", ".db3")):

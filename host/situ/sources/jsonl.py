@@ -47,7 +47,7 @@ class JsonlRecords:
                 problem = f"not valid JSON ({err.msg})"
             else:
                 if isinstance(record, dict):
-                    if "road" not in record:
+                    if "road" not in record and "gaze_sample" not in record:   # a frame
                         self._frames += 1
                     return record
                 problem = "a line must hold a JSON object"
@@ -56,6 +56,11 @@ class JsonlRecords:
             raise FrameError(f"{self.source}:{self._number}", index, "", problem)
         self.close()
         raise StopIteration
+
+    @property
+    def line(self) -> int:
+        """The number (1-based) of the line read last."""
+        return self._number
 
     def close(self) -> None:
         self._done = True
