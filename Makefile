@@ -5,7 +5,7 @@ MAKEFLAGS += --no-print-directory
 VENV := .venv
 BIN := $(VENV)/bin
 SCENARIO ?= fixtures/default.jsonl
-EXTRAS ?= test,ros,sim,studies
+EXTRAS ?= test,ros,sim,studies,gaze
 
 .PHONY: run test bench fixtures venv clean mutation
 
