@@ -93,7 +93,7 @@ A gaze stream's eye-movement segment S (1, 2, ... within frame T) since the prev
 #defined gaze_segment/4.
 
 %*! gaze_angle(S,E,A,T)
-The median angular distance A (millidegrees, rounded up) between the gaze rays of segment S and vehicle E's box, E at its positions interpolated between the previous frame and frame T.
+The smallest angular distance A (millidegrees, rounded up) between a gaze ray of segment S and vehicle E's box, E at its positions interpolated between the previous frame and frame T.
 *%
 #defined gaze_angle/4.
 

@@ -202,14 +202,22 @@ def test_pursuit_of_a_passing_car_perceives_it():
 
 
 def test_ego_frame_samples_follow_the_ego_pose():
-    # a fixation on v3 in the ego frame while the ego car moves at 25 m/s: at 10 Hz the car moves
-    # 2.5 m between frames; without interpolating the ego pose the rays would miss v3's box
-    scene = frames()
-    samples, _ = synthesize([Fixate(2.5, target="v3")], scene=Scene(scene), seed=9, precision_deg=0.0,
+    # a fixation on v6, alongside ahead one lane left (4 m ahead, at the ego car's speed), in the ego
+    # frame, between scene frames 0.5 s apart (the car moves 12.5 m): samples 0.2..0.3 s after the
+    # first frame. Rays from where the eyes were at either frame would pass 5 m or more behind or
+    # ahead of v6; with the ego pose (and v6) interpolated at each sample's time, they go through it.
+    from situ.eye_movements import FIXATION
+    from situ.frame import parse_frame
+    from situ.gaze import GazeSample, _pose, window_of
+    scene = frames(rate=2.0, extra=[("v6", 504.0, -4.8, -2, EGO_SPEED)])
+    samples, _ = synthesize([Fixate(0.1, target="v6")], scene=Scene(scene), start=0.2, seed=9, precision_deg=0.0,
                             accuracy_deg=0.0)
-    windows = [r.window for r in GazeStream(iter(interleave(scene, samples, ROAD))) if isinstance(r, GazeFrame)]
-    angles = [a for w in windows for _, vid, a in w.angles if vid == "v3"]
-    assert angles and max(angles) == 0
+    gaze = [GazeSample(s["gaze_sample"]["t"], "ego", tuple(s["gaze_sample"]["origin"]),
+                       tuple(s["gaze_sample"]["direction"]), 1.0) for s in samples]
+    before, after = (_pose(parse_frame(f, index=k)) for k, f in enumerate(scene[:2]))
+    window = window_of(gaze, np.full(len(gaze), FIXATION), before, after)
+    assert len(gaze) >= 10 and dict((vid, a) for _, vid, a in window.angles)["v6"] == 0
+    assert window.segments == (("fixation", int(len(gaze) * 1000 / 120)),)
 
 
 # -- validation -----------------------------------------------------------------------------

@@ -7,7 +7,7 @@ file of their own by time (docs/FORMATS.md, "Gaze samples").
   the stream as a SkippedRecord: `--skip-bad` skips it, nothing else is lost);
 - the stream's fixations and smooth pursuits are found (situ.eye_movements, pymovements);
 - each frame after the first sample becomes a GazeFrame that carries a GazeWindow: the fixation and
-  pursuit segments of the samples since the previous frame and, per vehicle, the median angular
+  pursuit segments of the samples since the previous frame and, per vehicle, the smallest angular
   distance (numpy) between each segment's gaze rays and the vehicle's box, the ego pose (for
   samples in the ego car's frame) and the vehicles interpolated between the two frames.
 
@@ -214,9 +214,9 @@ def window_of(samples: list[GazeSample], labels: np.ndarray, previous: _Pose | N
     for number, (label, i, j) in enumerate(runs, 1):
         segments.append((KINDS[label], int(math.floor((j - i + 1) * period * 1000 + 1e-9))))
         if ids:
-            median = np.median(theta[i:j + 1], axis=0)
+            nearest = theta[i:j + 1].min(axis=0)
             for m, vid in enumerate(ids):
-                angles.append((number, vid, int(math.ceil(math.degrees(median[m]) * 1000 - 1e-9))))
+                angles.append((number, vid, int(math.ceil(math.degrees(nearest[m]) * 1000 - 1e-9))))
     return GazeWindow(tuple(segments), tuple(angles), len(samples))
 
 
