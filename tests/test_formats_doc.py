@@ -49,7 +49,13 @@ def examples(kind: str) -> list[dict]:
 
 def test_every_json_block_is_a_road_line_a_frame_or_an_assessment():
     for block in json_blocks():
-        assert record_kind(block) in ("road", "frame", "assessment"), block
+        assert record_kind(block) in ("road", "frame", "gaze_sample", "assessment"), block
+
+
+def test_the_documented_gaze_sample_is_accepted():
+    from situ.gaze import parse_gaze_sample
+    for sample in examples("gaze_sample"):
+        parse_gaze_sample(sample, source="FORMATS.md")
 
 
 def test_the_documented_input_is_accepted_and_assessed():

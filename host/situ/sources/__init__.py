@@ -49,9 +49,12 @@ def _read_records(path: str | Path) -> Iterator[dict]:
 
 
 def record_kind(record) -> str | None:
-    """``"road"``, ``"frame"`` (an input frame), ``"assessment"`` (an output line) or None."""
+    """``"road"``, ``"frame"`` (an input frame), ``"gaze_sample"`` (an eye tracker's sample: situ.gaze),
+    ``"assessment"`` (an output line) or None."""
     if is_road_record(record):
         return "road"
+    if isinstance(record, dict) and "gaze_sample" in record:
+        return "gaze_sample"
     if is_frame_record(record):
         return "frame"
     if is_assessment_record(record):
@@ -73,7 +76,7 @@ def file_kind(path: str | Path, lines: int = 5) -> str | None:
                 kind = record_kind(next(records))
             except FrameError:   # an unreadable line: look at the next one
                 continue
-            if kind in ("road", "frame"):
+            if kind in ("road", "frame", "gaze_sample"):
                 return RECORDING
             if kind == "assessment":
                 return ASSESSMENTS
