@@ -118,6 +118,16 @@ def test_blinks_are_no_event():
     assert [k for k, _, _ in events_of(t, labels)] == ["fixation", "fixation"]
 
 
+def test_a_blink_at_the_end_of_the_samples():
+    # the detector sees the samples up to a frame: a blink may be the last of them
+    samples, _ = synthesize([Fixate(0.4, 0.0), Blink(0.05)], seed=2)
+    t = np.array([s["gaze_sample"]["t"] for s in samples])
+    d = np.array([s["gaze_sample"]["direction"] for s in samples])
+    c = np.array([s["gaze_sample"]["confidence"] for s in samples])
+    assert c[-1] == 0.0
+    assert [k for k, _, _ in events_of(t, classify(t, d, c, GazeSettings()))] == ["fixation"]
+
+
 def test_thresholds_are_settable():
     samples, _ = synthesize([Pursue(0.5, 0.0, 0.0, 30.0)], seed=3)
     t = np.array([s["gaze_sample"]["t"] for s in samples])

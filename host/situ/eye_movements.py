@@ -101,7 +101,7 @@ def classify(times: np.ndarray, directions: np.ndarray, confidence: np.ndarray,
     if n < window:
         return labels
     velocities = pos2vel(positions, sampling_rate=rate, method="savitzky_golay", window_length=window,
-                         polyorder=min(2, window - 1))
+                         polyorder=min(2, window - 1), mode="nearest")   # "interp" fails on a blink at an end
     steps = np.round(times * 1000).astype(np.int64)
     index = {int(s): i for i, s in enumerate(steps)}
 
