@@ -78,12 +78,16 @@ def random_plan(seed, n=80):
 
 @pytest.mark.parametrize("precision_deg", [0.1, 0.3])
 def test_planted_fixations_and_pursuits_are_found(precision_deg):
-    # 120 Hz, Pupil Core's 0.6 deg accuracy, sample noise up to 0.3 deg RMS sample to sample.
-    # Why 0.9: with the velocity smoothed over 40 ms (5 samples, Savitzky-Golay order 2), white
-    # noise of 0.3 deg RMS-S2S gives a velocity noise of about 0.15 deg / sqrt(sum k^2 (1/10)^2 ...)
-    # ~ 5 deg/s RMS, a quarter of the 20 deg/s fixation threshold: a fixation sample crosses it by
-    # chance about once in 10^4; saccades of >= 2 deg peak above 70 deg/s. What remains are the
-    # events that blinks cut or that begin within the smoothing window of a saccade: a few percent.
+    # 120 Hz, Pupil Core's 0.6 deg accuracy (a constant error per event, which moves no velocity),
+    # sample noise of 0.1 and 0.3 deg RMS sample to sample. Why the bounds: the Savitzky-Golay
+    # derivative over 5 samples (40 ms) turns white noise of sigma = 0.15 deg per axis (0.3 RMS-S2S)
+    # into a velocity noise of sigma * 120 Hz / sqrt(10) ~ 5.7 deg/s per axis, so a fixation sample
+    # crosses the 20 deg/s threshold by chance with p ~ exp(-20^2 / (2 * 5.7^2)) ~ 2e-3, too rarely
+    # to cut a fixation of 18+ samples into pieces shorter than 100 ms; a saccade of >= 2 deg
+    # (planted: mostly tens of degrees) peaks above 70 deg/s. A planted event is missed only when
+    # a blink or the smoothing window at a saccade eats half of it: the shortest planted events are
+    # 150 ms against 40 ms of smoothing on each side, so at most a few in a hundred. Fixations:
+    # >= 0.9; pursuits (fewer, and their onsets blur into the saccade before them): >= 0.8.
     samples, planted = synthesize(random_plan(7), rate=120, accuracy_deg=0.6, precision_deg=precision_deg, seed=11)
     t = np.array([s["gaze_sample"]["t"] for s in samples])
     d = np.array([s["gaze_sample"]["direction"] for s in samples])
