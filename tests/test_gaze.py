@@ -277,6 +277,18 @@ def test_a_bad_sample_is_named_and_skipped(tmp_path, bad, field, problem):
     assert len(skipped) == 1 and is_gaze_error(skipped[0])
 
 
+def test_an_unknown_sample_field_is_said_once():
+    said = []
+    scene = frames(duration=0.2)
+    odd = [sample_line(round(k / 120, 6)) for k in range(1, 20)]
+    for s in odd:
+        s["gaze_sample"]["confidnce"] = 1.0
+    records = list(GazeStream(iter(interleave(scene, odd, ROAD)), on_unknown=said.append))
+    assert len(said) == 1 and "gaze_sample.confidnce" in said[0] and "did you mean 'confidence'" in said[0]
+    # the samples are still used: every frame after the first sample (at 1/120 s) carries them
+    assert sum(isinstance(r, GazeFrame) for r in records) == len(scene) - 1
+
+
 def test_sample_times_must_increase(tmp_path):
     records = [ROAD, sample_line(0.01), sample_line(0.02), sample_line(0.015)] + frames(duration=0.2)
     path = write_recording(tmp_path / "rec.jsonl", records)

@@ -18,6 +18,7 @@ one kind of eye data: gaze samples, or the frames' own `fixation_probability` / 
 from __future__ import annotations
 
 import math
+import sys
 from collections import deque
 from dataclasses import dataclass
 from typing import Iterable, Iterator
@@ -55,8 +56,8 @@ def is_gaze_error(err: FrameError) -> bool:
 
 
 class _SampleChecker(_Checker):
-    def __init__(self, source: str):
-        super().__init__(source, None, None)
+    def __init__(self, source: str, on_unknown=None):
+        super().__init__(source, None, on_unknown)
         self.t = None
 
     def fail(self, field: str, problem: str):
@@ -72,9 +73,11 @@ class GazeSample:
     confidence: float
 
 
-def parse_gaze_sample(record: dict, *, source: str = "<input>", previous_t: float | None = None) -> GazeSample:
-    """Validate a gaze sample line ({"gaze_sample": {...}}). Raises GazeSampleError."""
-    check = _SampleChecker(source)
+def parse_gaze_sample(record: dict, *, source: str = "<input>", previous_t: float | None = None,
+                      on_unknown=None) -> GazeSample:
+    """Validate a gaze sample line ({"gaze_sample": {...}}). Raises GazeSampleError; a key the format
+    does not name goes to on_unknown (a situ.frame.UnknownField; None: ignored)."""
+    check = _SampleChecker(source, on_unknown)
     g = check.obj(record.get("gaze_sample"), "gaze_sample", GAZE_FIELDS)
     if isinstance(g.get("t"), (int, float)) and not isinstance(g.get("t"), bool) and math.isfinite(g["t"]):
         check.t = g["t"]
@@ -244,10 +247,13 @@ class GazeStream:
     """
 
     def __init__(self, records: Iterable[dict], gaze: Iterable[dict] | None = None, *,
-                 settings: GazeSettings | None = None, source: str = "<input>", gaze_source: str = "<gaze>"):
+                 settings: GazeSettings | None = None, source: str = "<input>", gaze_source: str = "<gaze>",
+                 on_unknown=lambda text: print(f"situ: {text}", file=sys.stderr)):
         self.records = iter(records)
         self.gaze = iter(gaze) if gaze is not None else None
         self.settings = settings or GazeSettings()
+        self.on_unknown = on_unknown     # a line of text per unknown field of the samples (None: silent)
+        self.unknown_fields: set[str] = set()
         self.source = getattr(records, "source", source)
         self.gaze_source = getattr(gaze, "source", gaze_source)
         self._line_of = records
@@ -274,6 +280,14 @@ class GazeStream:
             self._out.extend(self._handle(record))
         return self._out.popleft()
 
+    def _unknown(self, unknown) -> None:
+        """A key of a gaze sample the format does not name: ignored, said once per field."""
+        if self.on_unknown is not None and unknown.field not in self.unknown_fields:
+            self.unknown_fields.add(unknown.field)
+            hint = f" (did you mean '{unknown.close}'?)" if unknown.close else ""
+            self.on_unknown(f"{unknown.source}: gaze sample: field '{unknown.field}' is not part of the "
+                            f"input format: ignored{hint}")
+
     def _where(self, of, source) -> str:
         line = getattr(of, "line", None)
         return f"{source}:{line}" if line else source
@@ -286,7 +300,8 @@ class GazeStream:
                 raise GazeSampleError(source, None, "gaze_sample",
                                       f"a recording uses one kind of eye data: frame {index} has `{kind}`, "
                                       "this line is a gaze sample")
-            sample = parse_gaze_sample(record, source=source, previous_t=self.last_sample)
+            sample = parse_gaze_sample(record, source=source, previous_t=self.last_sample,
+                                       on_unknown=self._unknown)
             if self.last_frame_t is not None and sample.t < self.last_frame_t:
                 raise GazeSampleError(source, sample.t, "gaze_sample.t",
                                       f"times go back: the sample is older than the frame before it "
