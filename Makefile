@@ -5,7 +5,7 @@ MAKEFLAGS += --no-print-directory
 VENV := .venv
 BIN := $(VENV)/bin
 SCENARIO ?= fixtures/default.jsonl
-EXTRAS ?= test,ros,sim,studies
+EXTRAS ?= test,ros,sim,studies,gaze
 
 .PHONY: run test check bench fixtures venv clean mutation
 # Both tiers run on TEST_WORKERS cores (pytest-xdist); the tests of one module that share a ROS
