@@ -315,3 +315,109 @@ def test_ctrl_c_ends_the_linger(tmp_path):
     assert "Ctrl-C to stop" in err and "Traceback" not in err, err
     assert "situ: 80 frames assessed" in err and out.read_bytes().count(b"\n") == 80
     assert left == [], left
+
+
+# A viewer that subscribes to every channel and then never reads: a tiny receive buffer, no
+# keepalive pings (a ping timeout would close the connection for it), a queue of one message (the
+# client library stops reading when it is full). The server's socket fills and the close frame
+# foxglove-sdk's stop() waits to hand over never goes out.
+_STALLED_VIEWER = r"""
+import json, socket, sys, time
+from websockets.sync.client import connect
+port = int(sys.argv[1])
+sock = socket.socket()
+sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 1024)
+sock.connect(("127.0.0.1", port))
+ws = connect(f"ws://127.0.0.1:{port}", sock=sock, subprotocols=["foxglove.sdk.v1"], max_size=None,
+             max_queue=1, ping_interval=None)
+json.loads(ws.recv(timeout=10))                       # serverInfo
+channels = {}
+while len(channels) < 3:
+    msg = json.loads(ws.recv(timeout=10))
+    if msg["op"] == "advertise":
+        channels.update({c["id"]: c for c in msg["channels"]})
+ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": c, "channelId": c} for c in channels]}))
+time.sleep(600)
+"""
+
+# A drive served live to that viewer, then close(): 300 frames of ~50 kB each, far more than the
+# viewer's buffers and the server's per-client backlog take.
+_SERVE_AND_CLOSE = r"""
+import sys, time
+from situ.sinks.foxglove_live import FoxgloveLiveSink
+sink = FoxgloveLiveSink(port=0, stop_timeout=float(sys.argv[1]))
+print(sink.port, flush=True)
+assert sink.wait_for_subscriber(60), "no subscriber"
+for k in range(300):
+    sink.write({"t": k / 10, "vehicles": []},
+               {"frame": k, "t": k / 10, "world": {}, "driver": {}, "awareness": {}, "pad": "x" * 50000})
+    time.sleep(0.01)
+print("closing", flush=True)
+sink.close()
+print("closed", flush=True)
+"""
+
+
+def _serve_to_a_stalled_viewer(tmp_path: Path, stop_timeout: float):
+    """Start the serving script and the viewer; return (server process, viewer process) once the
+    server is closing."""
+    err = open(tmp_path / "serve.err", "wb")
+    server = subprocess.Popen([sys.executable, "-c", _SERVE_AND_CLOSE, str(stop_timeout)], stdout=subprocess.PIPE,
+                              stderr=err, cwd=ROOT, start_new_session=True, text=True)
+    err.close()
+    viewer = None
+    try:
+        port = int(server.stdout.readline())
+        viewer = subprocess.Popen([sys.executable, "-c", _STALLED_VIEWER, str(port)], stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL, start_new_session=True)
+        assert server.stdout.readline().strip() == "closing", (tmp_path / "serve.err").read_text()
+    except BaseException:
+        kill_session(server)
+        if viewer is not None:
+            kill_session(viewer)
+        raise
+    return server, viewer
+
+
+def test_a_viewer_that_never_reads_does_not_hold_the_exit(tmp_path):
+    """close() (situ run --live at its end) returns within its stop_timeout although a subscribed
+    viewer never reads; foxglove-sdk's stop() alone waits for that viewer forever."""
+    server, viewer = _serve_to_a_stalled_viewer(tmp_path, stop_timeout=2.0)
+    try:
+        started = time.monotonic()
+        try:
+            server.wait(30)
+        except subprocess.TimeoutExpired:
+            pass
+        took = time.monotonic() - started
+        left = wait_gone(server.pid, 10)
+    finally:
+        kill_session(server)
+        kill_session(viewer)
+    err = (tmp_path / "serve.err").read_text()
+    assert took < 30, f"close() did not return within 30 s (stop_timeout 2 s):\n{err}"
+    assert server.returncode == 0 and server.stdout.read().strip() == "closed", err
+    assert "did not stop within 2 s" in err, err
+    assert left == [], left
+
+
+def test_ctrl_c_ends_the_wait_for_a_viewer_that_never_reads(tmp_path):
+    """With a stop_timeout far away, Ctrl-C ends close()'s wait for the server at once."""
+    server, viewer = _serve_to_a_stalled_viewer(tmp_path, stop_timeout=600.0)
+    try:
+        time.sleep(1.0)                         # in the server's stop
+        started = time.monotonic()
+        os.killpg(server.pid, signal.SIGINT)
+        try:
+            server.wait(20)
+        except subprocess.TimeoutExpired:
+            pass
+        took = time.monotonic() - started
+        left = wait_gone(server.pid, 10)
+    finally:
+        kill_session(server)
+        kill_session(viewer)
+    err = (tmp_path / "serve.err").read_text()
+    assert took < 20, f"Ctrl-C did not end close() within 20 s:\n{err}"
+    assert server.stdout.read().strip() == "closed" and "Traceback" not in err, err
+    assert left == [], left

@@ -18,6 +18,12 @@ foxglove-sdk keeps a bounded queue per client and drops the oldest data message 
 client that falls behind catches up with the newest frame instead of replaying stale ones). Its
 control queue has the same size and a client that lets it fill is disconnected; the view sends
 control messages only when a client connects.
+
+Stopping never waits on a client either. foxglove-sdk's ``stop()`` closes every connection
+gracefully and blocks (in native code, where Ctrl-C cannot reach it) until each client took its
+close frame: a viewer that never reads would hold the process forever. The sink stops the server
+from a thread of its own and waits for it at most ``stop_timeout`` seconds (``STOP_TIMEOUT``), a
+wait Ctrl-C ends; a server that did not stop by then is left to the process's exit, which ends it.
 """
 
 from __future__ import annotations
@@ -34,6 +40,7 @@ from .foxglove_scene import FoxgloveScene
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8765
 BACKLOG = 32   # messages per client (a frame is 3: /scene, /assessment, /tf)
+STOP_TIMEOUT = 5.0   # seconds close() waits for the server to stop (for its clients to take the close)
 
 
 class LiveViewError(RuntimeError):
@@ -67,10 +74,11 @@ class FoxgloveLiveSink:
     ``port=0`` picks a free port (``self.port``, ``self.url``). ``linger`` seconds: keep serving
     after close() was called, so clients get the last frames. ``pace``: with True, write() waits
     until the frame's t has passed in wall time since the first frame (a recording watched at
-    its own speed)."""
+    its own speed). ``stop_timeout``: close() waits at most that long for the server to stop."""
 
     def __init__(self, host: str = DEFAULT_HOST, port: int = DEFAULT_PORT, *, name: str = "situ",
-                 backlog: int = BACKLOG, linger: float = 0.0, pace: bool = False, log=None):
+                 backlog: int = BACKLOG, linger: float = 0.0, pace: bool = False,
+                 stop_timeout: float = STOP_TIMEOUT, log=None):
         import foxglove
 
         self._log = log or (lambda text: print(text, file=sys.stderr, flush=True))
@@ -86,6 +94,7 @@ class FoxgloveLiveSink:
         self.url = f"ws://{host}:{self.port}"
         self.linger = linger
         self.pace = pace
+        self.stop_timeout = stop_timeout
         self._t0: tuple[float, float] | None = None
         self._slot = LatestSlot()
         self._road: dict | None = None
@@ -139,7 +148,8 @@ class FoxgloveLiveSink:
 
         Closed because of Ctrl-C (``interrupted``; by default: a KeyboardInterrupt is on its way
         through the caller, as in a ``finally`` or ``__exit__``), it neither waits for the view
-        nor lingers; Ctrl-C during the linger ends it."""
+        nor lingers; Ctrl-C during the linger ends it. The server's stop is waited for at most
+        ``stop_timeout`` seconds, and Ctrl-C ends that wait too (see the module's doc)."""
         if self._closed:
             return
         if interrupted is None:
@@ -155,10 +165,22 @@ class FoxgloveLiveSink:
                 time.sleep(self.linger)
         except KeyboardInterrupt:   # Ctrl-C ends the linger (or the wait for the view), not the shutdown
             pass
-        self.server.stop()
+        self._stop_server()
         self._log(f"situ: live view: {self.frames} frames shown"
                   + (f", {self.skipped} skipped (a newer frame was waiting)" if self.skipped else "")
                   + (f", {self.errors} could not be shown" if self.errors else ""))
+
+    def _stop_server(self) -> None:
+        """server.stop(), waited for at most stop_timeout seconds; Ctrl-C ends the wait."""
+        stopper = threading.Thread(target=self.server.stop, name="situ-live-stop", daemon=True)
+        stopper.start()
+        try:
+            stopper.join(self.stop_timeout)   # a lock wait: a signal (Ctrl-C) interrupts it
+        except KeyboardInterrupt:
+            pass
+        if stopper.is_alive():
+            self._log(f"situ: live view: the server did not stop within {self.stop_timeout:g} s "
+                      "(a viewer does not read); leaving it to the exit")
 
     def __enter__(self) -> "FoxgloveLiveSink":
         return self
