@@ -176,6 +176,53 @@ def test_drive_counter_numbers_every_scene_of_a_drive():
     assert counter.scene(9.0) == (3, 0)
 
 
+def _with(record: dict, **changes) -> dict:
+    out = json.loads(json.dumps(record))
+    out.update(changes)
+    return out
+
+
+def _rejected_scenes_drive() -> list[dict]:
+    """A drive with rejected scenes among its good ones (issue 25): t = 1e300 (past the supported
+    range of t, docs/FORMATS.md), t = -1, and a good t far ahead in a scene with a vehicle on the
+    reference line (lane 0)."""
+    on_reference_line = _with(FRAMES[3], t=50.0)
+    on_reference_line["vehicles"][0]["lane"] = 0
+    return [FRAMES[0], FRAMES[1], _with(FRAMES[2], t=1e300), FRAMES[2], _with(FRAMES[3], t=-1.0),
+            on_reference_line, FRAMES[3], FRAMES[4]]
+
+
+def test_a_rejected_scene_changes_nothing_in_the_drive_counter():
+    """A scene the pipeline rejects is numbered (situ run --skip-bad counts it as a frame) and is
+    no time going back or forward: the drive goes on, numbered 0, 1, 2, ... as the scenes came."""
+    counter = DriveCounter()
+    assert counter.road(ROAD) == 1
+    drive = _rejected_scenes_drive()
+    assert [counter.frame(r) for r in drive] == [(1, k) for k in range(len(drive))]
+    # the counter's own time is the last good scene's: one before it starts a new drive
+    assert counter.frame(FRAMES[0]) == (2, 0)
+
+
+def test_a_rejected_scene_changes_nothing_in_the_drive():
+    """The node's drive state assesses the drive with rejected scenes as `situ run --skip-bad`
+    does: same frame numbers, same assessments (the state carried on), one drive."""
+    logs = []
+    state = DriveState(Config(), lambda level, text: logs.append((level, text)))
+    drive = _rejected_scenes_drive()
+    skipped = []
+    expected = [a.to_json() for a in assess_records([ROAD, *drive], skip_bad=True, on_skip=skipped.append)]
+    assert len(skipped) == 3
+    try:
+        state.set_road(ROAD)
+        got = [a.to_json() for a in (state.assess(r) for r in drive) if a is not None]
+    finally:
+        state.close()
+    assert [json.loads(a)["frame"] for a in got] == [0, 1, 3, 6, 7]
+    assert got == expected
+    assert state.drives == 1 and not any("new drive" in text for _, text in logs), logs
+    assert sum(1 for level, text in logs if level == "warn" and "malformed" in text) == 3
+
+
 def test_drive_state_numbers_frames_as_they_came():
     """Frame k of a drive is the k-th scene the publisher sent in it, whether the ones before it
     were assessed or dropped: as `situ run` numbers the frames of the same recording."""
@@ -492,6 +539,28 @@ def test_malformed_messages_are_skipped(client, start_node):
             assessor.feed(record)
     expected += [assessor.feed(f).to_json() for f in FRAMES[1:4]]
     assert client.json == expected
+    assert node.proc.poll() is None
+
+
+@ros
+def test_a_rejected_scene_does_not_reset_the_drive(client, start_node):
+    """Issue 25: t = 0, 0.1, 1e300, 0.1 + ..., -1, a bad vehicle at t = 50, ...: the node skips the
+    rejected scenes and goes on with the drive, numbering and assessing the good ones as `situ run
+    --skip-bad` does (no "new drive")."""
+    node = start_node()
+    drive = _rejected_scenes_drive()
+    good = 0
+    for k, record in enumerate(drive):
+        client.publish(record, stamp_ns=rosmsg.seconds_to_ns(1000.0 + k))
+        if record in FRAMES:   # one at a time, so that no good scene is dropped as stale
+            good += 1
+            assert client.wait_for(good, 90), node.output()
+        else:
+            time.sleep(0.3)
+    expected = [a.to_json() for a in assess_records([ROAD, *drive], skip_bad=True, on_skip=lambda err: None)]
+    assert [json.loads(j)["frame"] for j in client.json] == [0, 1, 3, 6, 7], node.output()
+    assert client.json == expected
+    assert "new drive" not in node.output(), node.output()
     assert node.proc.poll() is None
 
 

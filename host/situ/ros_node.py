@@ -24,9 +24,10 @@ status 2 at start instead of running with the KB's defaults.
 
 The node never queues frames: the subscriber's callback only numbers each scene and puts it into a
 one-message slot (situ.mailbox.LatestSlot), and a single worker always assesses the newest scene,
-dropping those it could not get to (counted and logged). A message that does not convert or does not validate is logged and skipped; a scene
-whose ``t`` goes back in time (a restarted simulator or bag) starts a new drive; a repeated ``t``
-is skipped. The scenes are numbered as they arrive (DriveCounter), dropped and skipped ones
+dropping those it could not get to (counted and logged). A message that does not convert or does
+not validate is logged and skipped, and changes nothing else (its t is no time for the drive); a
+valid scene whose ``t`` goes back in time (a restarted simulator or bag) starts a new drive; a
+repeated ``t`` is skipped. The scenes are numbered as they arrive (DriveCounter), dropped and skipped ones
 included, so an assessment's ``frame`` is the scene's number in its drive, as `situ run` numbers
 the frames of the same recording (``--skip-bad``). The next drive's assessor is started ahead (at
 the start and whenever no scene is waiting), so the first scenes of a drive are not dropped while
@@ -151,31 +152,61 @@ class DriveCounter:
     node drops a scene when a newer one waits, skips a bad or repeated one). So frame k of a drive
     is the k-th scene the publisher sent in it, as `situ run` numbers the frames of the same
     recording. A drive starts with a road that differs from the last one and when time goes back
-    (a restarted simulator or bag). Thread-safe (rospy's callbacks call it)."""
+    (a restarted simulator or bag). A rejected scene (one that does not convert or validate, as
+    ``frame()`` judges it on arrival) has its number, as `situ run --skip-bad` counts a bad frame,
+    and changes nothing else: its t is no time that went back or forward (t = 1e300 or -1 neither
+    starts a drive nor makes the next good scene's time go back). Thread-safe (rospy's callbacks
+    call it)."""
 
     def __init__(self) -> None:
         self.lock = threading.Lock()
         self.drive = 0          # 0: the scenes before any road
         self._next = 0          # the index of the next scene of the drive
         self._road: dict | None = None
+        self._parsed_road = None   # situ.frame.Road of _road: the lanes a scene's lanes must be on
         self._last_t: float | None = None
 
     def road(self, record: dict) -> int | None:
         """The drive a (valid) road starts, or None when it is the current road again (a latched
         topic re-delivers it)."""
+        from situ.frame import parse_road
+
         with self.lock:
             if record == self._road:
                 return None
             self._road = record
+            try:
+                self._parsed_road = parse_road(record, on_unknown=None)
+            except ValueError:   # the caller has validated it; a bad one checks no lanes
+                self._parsed_road = None
             return self._new_drive()
 
-    def scene(self, t: Any) -> tuple[int, int]:
-        """The number ``(drive, index)`` of a scene at scenario time ``t`` (seconds)."""
-        with self.lock:
-            return self._scene(t)
+    def frame(self, record: Any) -> tuple[int, int]:
+        """The number ``(drive, index)`` of a scene given as a frame record (docs/FORMATS.md),
+        validated first (situ.frame.parse_frame, against the current road): a rejected one is
+        numbered and changes nothing else (see the class's doc)."""
+        return self.scene(record.get("t") if isinstance(record, dict) else None, valid=self.valid(record))
 
-    def _scene(self, t: Any) -> tuple[int, int]:
-        number = isinstance(t, (int, float)) and not isinstance(t, bool) and math.isfinite(t)
+    def valid(self, record: Any) -> bool:
+        """Whether the pipeline takes the frame record (its own time aside: that is the drive's)."""
+        from situ.frame import parse_frame
+
+        with self.lock:
+            road = self._parsed_road
+        try:
+            parse_frame(record, road=road, on_unknown=None)
+        except Exception:  # noqa: BLE001 - FrameError, or worse: rejected (the worker says why)
+            return False
+        return True
+
+    def scene(self, t: Any, valid: bool = True) -> tuple[int, int]:
+        """The number ``(drive, index)`` of a scene at scenario time ``t`` (seconds); ``valid``:
+        False for a scene that is rejected (numbered, nothing else changes)."""
+        with self.lock:
+            return self._scene(t, valid)
+
+    def _scene(self, t: Any, valid: bool = True) -> tuple[int, int]:
+        number = valid and isinstance(t, (int, float)) and not isinstance(t, bool) and math.isfinite(t)
         if number and self._last_t is not None and t < self._last_t:
             self._new_drive()
         if number:
@@ -271,7 +302,7 @@ class DriveState:
         from situ.frame import FrameError
 
         t = record.get("t")
-        drive, index = number if number is not None else self.counter.scene(t)
+        drive, index = number if number is not None else self.counter.frame(record)
         if self.drive is not None and drive < self.drive:
             self.skipped += 1    # a scene of a drive that has ended (it came before the new road)
             self.log("debug", f"skipping a scene of an earlier drive at t={t}")
@@ -371,8 +402,16 @@ class SituNode:
 
     # callbacks run on rospy's threads: they number the scenes as they come and hand them over
     def _on_scene(self, msg) -> None:
+        # validated on arrival, so that a rejected scene (t = 1e300, t < 0, a bad vehicle) is no
+        # time going back or forward for the drive: it is numbered and changes nothing else
+        try:
+            record = rosmsg.scene_to_record(msg)
+        except Exception:  # noqa: BLE001 - the worker converts it again and says why it cannot
+            record = None
+        counter = self.state.counter
         with self._arrival_lock:   # numbered and handed over in one go: the slot keeps their order
-            number = self.state.counter.scene(getattr(msg, "t", None))
+            valid = record is not None and counter.valid(record)   # against the road that came before it
+            number = counter.scene(getattr(msg, "t", None), valid=valid)
             self.slot.put((number, msg))
 
     def _on_road(self, msg) -> None:
