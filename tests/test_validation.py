@@ -161,6 +161,60 @@ def test_skip_bad_goes_on_after_an_unreadable_line(tmp_path, handmade_records, r
     assert "stopped after 49 assessed frames" in stopped.stderr
 
 
+# JSON that Python's reader does not take (or that breaks what follows it) is a bad line like any
+# other (issue 25): a value nested 10,000 deep (RecursionError in json.loads), 500 deep in a key the
+# format does not name (read, but pickling it to the assessor's child process overflows), an
+# integer of 100,000 digits (more than sys.get_int_max_str_digits(), 4300: ValueError).
+UNREADABLE_LINES = {
+    "nested_10000_deep": ('{"t": ' + "[" * 10_000 + "]" * 10_000 + "}", "nested more than 64 levels deep"),
+    "nested_500_deep_in_an_unknown_key": (None, "nested more than 64 levels deep"),
+    "a_100000_digit_number": ('{"t": ' + "1" * 100_000 + "}", "a number of more than 4300 digits"),
+}
+
+
+@pytest.mark.parametrize("kind", sorted(UNREADABLE_LINES))
+def test_json_python_cannot_read_is_a_bad_line(tmp_path, handmade_records, kind):
+    line, problem = UNREADABLE_LINES[kind]
+    lines = [json.dumps(r) for r in handmade_records[:61]]
+    if line is None:
+        line = lines[50][:-1] + ', "extra": ' + "[" * 500 + "]" * 500 + "}"
+    lines[50] = line
+    path = tmp_path / "deep.jsonl"
+    path.write_text("\n".join(lines) + "\n")
+    out = subprocess.run([sys.executable, "-m", "situ.cli", "run", str(path), "--skip-bad"],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0 and "Traceback" not in out.stderr, out.stderr
+    assert [json.loads(x)["frame"] for x in out.stdout.splitlines()] == list(range(49)) + list(range(50, 60))
+    assert f"situ: skipped bad frame: {path}:51: frame 49: not readable JSON ({problem}" in out.stderr, out.stderr
+    stopped = subprocess.run([sys.executable, "-m", "situ.cli", "run", str(path)],
+                             capture_output=True, text=True, timeout=300)
+    assert stopped.returncode == 1 and "Traceback" not in stopped.stderr, stopped.stderr
+    assert len(stopped.stdout.splitlines()) == 49                 # the frames before it are written
+    assert f"situ: bad input: {path}:51: frame 49: not readable JSON ({problem}" in stopped.stderr
+
+
+@pytest.mark.parametrize("kind", sorted(UNREADABLE_LINES))
+def test_every_reader_of_json_lines_names_the_unreadable_line(tmp_path, handmade_records, kind):
+    """The readers of assessments (situ report) and of a recording's map name the line too."""
+    from situ.report import read_assessments
+    from situ.sources.maps import map_of
+
+    line, problem = UNREADABLE_LINES[kind]
+    if line is None:
+        line = '{"frame": 0, "extra": ' + "[" * 500 + "]" * 500 + "}"
+    path = tmp_path / "assessed.jsonl"
+    path.write_text('{"frame": 0, "t": 0.0}\n' + line + "\n")
+    with pytest.raises(ValueError, match=rf"assessed.jsonl:2: not an assessment: not readable JSON \({problem}"):
+        read_assessments(path)
+    first = tmp_path / "first.jsonl"
+    first.write_text(line + "\n")
+    assert map_of(first) is None
+    r = subprocess.run([sys.executable, "-m", "situ.cli", "report", str(path), "--out", str(tmp_path / "r.html")],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert "assessed.jsonl:2: not an assessment: not readable JSON" in r.stderr, r.stderr
+
+
 def test_the_reader_goes_on_after_an_unreadable_line(tmp_path, handmade_records):
     path = broken_at_line_51(tmp_path, handmade_records)
     skipped = []

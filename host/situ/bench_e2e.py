@@ -26,6 +26,7 @@ from pathlib import Path
 
 from .bench import WARM_UP, Verdicts, _percentile, scene_stream, shown
 from .isolated import call_in_child
+from .sources.jsonl import parse_json_line
 
 SUMO_SCENARIO = Path(__file__).resolve().parents[2] / "fixtures" / "construction_site.jsonl"
 FLOOR_FRAMES = 60     # the floor's frames per scene: a fresh solve each, so it stays quick
@@ -39,7 +40,7 @@ class E2EError(Exception):
 def sumo_records(frames: int) -> list[dict]:
     """The bundled SUMO scenario: its road line and its first `frames` frames (all if it has fewer)."""
     with SUMO_SCENARIO.open(encoding="utf-8") as f:
-        records = [json.loads(line) for line in f if line.strip()]
+        records = [parse_json_line(line) for line in f if line.strip()]
     return records[:1 + frames]     # the road line comes first
 
 

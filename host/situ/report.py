@@ -15,7 +15,6 @@ from __future__ import annotations
 import base64
 import html
 import io
-import json
 import os
 from collections import Counter
 from pathlib import Path
@@ -23,6 +22,7 @@ from typing import Any
 
 from situ import batch as _batch
 from situ import scene_view as sv
+from situ.sources.jsonl import JSONLineError, parse_json_line
 
 KEY_EVENTS = (("tor", "TOR", "#d62728"), ("takeover", "take-over", "#ff7f0e"), ("lane_change", "lane change", "#2ca02c"))
 LEVEL_COLOURS = {"l1": "#1f77b4", "l2": "#9467bd", "l3": "#17becf"}
@@ -48,9 +48,9 @@ def read_assessments(path: str | os.PathLike) -> list[dict]:
         for n, line in enumerate(f, 1):
             if line.strip():
                 try:
-                    out.append(json.loads(line))
-                except json.JSONDecodeError as err:
-                    raise ValueError(f"{path}:{n}: not an assessment (JSON): {err}") from None
+                    out.append(parse_json_line(line))
+                except JSONLineError as err:
+                    raise ValueError(f"{path}:{n}: not an assessment: {err}") from None
     return out
 
 
@@ -525,8 +525,8 @@ def plot_distributions(summary) -> list[tuple[str, str]]:
     totals = Counter()
     for js in ok["divergence_kinds"].dropna():
         try:
-            totals.update(json.loads(js))
-        except (TypeError, json.JSONDecodeError):
+            totals.update(parse_json_line(js))
+        except (TypeError, ValueError):   # JSONLineError, or not a dict of counts
             pass
     kinds = sorted(k for k in totals if totals[k])
     if kinds:

@@ -14,11 +14,12 @@ take-over) and the mean L1-L3 per setting.
 from __future__ import annotations
 
 import html
-import json
 import math
 import os
 from pathlib import Path
 from typing import Any
+
+from situ.sources.jsonl import JSONLineError, parse_json_line
 
 
 def is_sweep(summary) -> bool:
@@ -48,10 +49,13 @@ def levels_at_tor(summary, results_dir: str | os.PathLike) -> dict[tuple[str, st
             continue
         last = max(frames)
         with path.open(encoding="utf-8") as f:
-            for line in f:
+            for n, line in enumerate(f, 1):
                 if '"frame"' not in line:
                     continue
-                a = json.loads(line)
+                try:
+                    a = parse_json_line(line)
+                except JSONLineError as err:
+                    raise ValueError(f"{path}:{n}: not an assessment: {err}") from None
                 frame = a.get("frame")
                 if frame in frames:
                     aw = a.get("awareness") or {}

@@ -3,10 +3,63 @@
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
-from typing import Iterator
+from typing import Any, Iterator
 
 from ..frame import FrameError
+
+
+#: How deeply a line's JSON may nest (objects and arrays). A frame is 4 levels deep (the frame,
+#: ``vehicles``, a vehicle, its ``position``), an assessment 6; a deeper line is rejected before
+#: anything else handles it: Python's recursion (a copy, pickling it to the assessor's child
+#: process) fails at a few hundred levels, with a traceback instead of an error naming the line.
+MAX_DEPTH = 64
+
+
+class JSONLineError(ValueError):
+    """A line that is no JSON value situ can read; ``problem`` says why, in the words of an error."""
+
+    def __init__(self, problem: str):
+        super().__init__(problem)
+        self.problem = problem
+
+
+def parse_json_line(text: str) -> Any:
+    """The JSON value of one line. Raises JSONLineError for every line that does not give one:
+    not JSON, and also JSON that Python's reader cannot take, which would otherwise escape as
+    another exception (a traceback, and the frames before it lost): a value nested more deeply
+    than the interpreter's recursion limit (RecursionError) and an integer of more digits than
+    ``sys.get_int_max_str_digits()`` (ValueError, 4300 by default); and a value nested more than
+    MAX_DEPTH levels, which Python's reader takes but what follows it does not. Every reader of JSON lines
+    (recordings, assessments, a study's drives) goes through it."""
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise JSONLineError(f"not valid JSON ({err.msg})") from None
+    except RecursionError:
+        raise JSONLineError(f"not readable JSON (nested more than {MAX_DEPTH} levels deep; a frame is 4)") from None
+    except ValueError as err:   # int("1" * 100_000): Exceeds the limit (4300 digits) ...
+        if "digits" in str(err):
+            limit = sys.get_int_max_str_digits() if hasattr(sys, "get_int_max_str_digits") else 4300
+            raise JSONLineError(f"not readable JSON (a number of more than {limit} digits)") from None
+        raise JSONLineError(f"not readable JSON ({err})") from None
+    if _deeper_than(value, MAX_DEPTH):
+        raise JSONLineError(f"not readable JSON (nested more than {MAX_DEPTH} levels deep; a frame is 4)")
+    return value
+
+
+def _deeper_than(value: Any, limit: int) -> bool:
+    """Whether objects and arrays nest in ``value`` more than ``limit`` levels (no recursion)."""
+    stack = [(value, 1)] if isinstance(value, (dict, list)) else []
+    while stack:
+        item, depth = stack.pop()
+        if depth > limit:
+            return True
+        for child in (item.values() if isinstance(item, dict) else item):
+            if isinstance(child, (dict, list)):
+                stack.append((child, depth + 1))
+    return False
 
 
 class JsonlRecords:
@@ -40,11 +93,11 @@ class JsonlRecords:
                 continue
             try:
                 text = raw.decode("utf-8")
-                record = json.loads(text.removeprefix("\ufeff") if self._number == 1 else text)   # a BOM
+                record = parse_json_line(text.removeprefix("\ufeff") if self._number == 1 else text)   # a BOM
             except UnicodeDecodeError as err:
                 problem = f"not UTF-8 text (byte {err.object[err.start]:#04x} at column {err.start + 1})"
-            except json.JSONDecodeError as err:
-                problem = f"not valid JSON ({err.msg})"
+            except JSONLineError as err:
+                problem = err.problem
             else:
                 if isinstance(record, dict):
                     if "road" not in record:

@@ -13,13 +13,12 @@ iteration goes on after any FrameError.
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 from typing import Callable, Iterator
 
 from ..frame import FrameError
-from .jsonl import read_jsonl_records
+from .jsonl import parse_json_line, read_jsonl_records
 
 
 def map_of(path: str | Path) -> str | None:
@@ -28,7 +27,7 @@ def map_of(path: str | Path) -> str | None:
         with open(path, "rb") as stream:
             for raw in stream:
                 if raw.strip():
-                    record = json.loads(raw.decode("utf-8").removeprefix("\ufeff"))
+                    record = parse_json_line(raw.decode("utf-8").removeprefix("\ufeff"))
                     road = record.get("road") if isinstance(record, dict) else None
                     if isinstance(road, dict) and isinstance(road.get("map"), str):
                         return road["map"]
