@@ -92,6 +92,18 @@ def test_settings_from_params():
             settings_from_params(bad, known_consts=KNOWN)
 
 
+def test_the_vehicle_limit_is_a_parameter():
+    """~max_vehicles (a ROS parameter comes as a float) sets the limit of the frames the node takes."""
+    config, _, _ = settings_from_params({"max_vehicles": 3.0}, known_consts=KNOWN)
+    assert config.max_vehicles == 3 and isinstance(config.max_vehicles, int)
+    state = DriveState(config, lambda level, text: None)
+    assert state.counter.max_vehicles == 3
+    state.counter.road(ROAD)
+    crowded = next(f for f in FRAMES if len(f["vehicles"]) > 3)
+    assert not state.counter.valid(crowded)
+    assert DriveCounter().valid(crowded)
+
+
 def test_settings_use_the_kb_constants():
     config, _, _ = settings_from_params({"fixation_threshold": 80})
     assert config.consts == {"fixation_threshold": 80}

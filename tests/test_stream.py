@@ -43,8 +43,8 @@ def test_isolated_stream_recycles_and_changes_nothing(handmade_records, plain, r
 
 
 def test_drains_run_on_the_worker_while_the_next_frame_grounds(handmade_records, monkeypatch):
-    """The design in effect: every frame but the last drains on the worker thread, and the stream
-    waits for frame t's drain only once frame t+1 has been solved."""
+    """The design in effect: every frame but the last drains on the worker thread, each frame is
+    grounded and solved on the reasoning thread, and frame t comes out once it is drained."""
     import situ.pipeline as pipeline
 
     events = []
@@ -68,8 +68,44 @@ def test_drains_run_on_the_worker_while_the_next_frame_grounds(handmade_records,
     drains = [(f, thread) for kind, f, thread in events if kind == "drain"]
     assert [f for f, _ in drains] == list(range(11))
     assert all(thread.startswith("situ-drain") for _, thread in drains[:-1])
-    for f in range(10):     # frame f comes out after frame f+1 is solved
-        assert events.index(("solved", f + 1, "MainThread")) < events.index(("out", f, "MainThread"))
+    assert all(thread.startswith("situ-reason") for kind, _, thread in events if kind == "solved")
+    for f, thread in drains:
+        assert events.index(("drain", f, thread)) < events.index(("out", f, "MainThread"))
+
+
+def test_a_slow_frame_does_not_hold_back_the_frames_before_it(handmade_records, monkeypatch):
+    """Issue 25: while frame 5 grounds and solves (here: held until the test lets it go), frames 0
+    to 4 have come out of the stream (situ run has written and flushed their lines)."""
+    import situ.pipeline as pipeline
+
+    solve, release = pipeline.Reasoner.solve, threading.Event()
+
+    def slow_solve(self, facts, *args, **kwargs):
+        if next(s.arguments[0].number for s in facts if s.name == "now") == 5:
+            release.wait(120)
+        return solve(self, facts, *args, **kwargs)
+
+    monkeypatch.setattr(pipeline.Reasoner, "solve", slow_solve)
+    out, came = [], threading.Condition()
+
+    def consume():
+        for _, assessment, _ in Assessor().stream(handmade_records[:10]):
+            if assessment is not None:
+                with came:
+                    out.append(assessment.frame)
+                    came.notify_all()
+
+    consumer = threading.Thread(target=consume, daemon=True)
+    consumer.start()
+    try:
+        with came:
+            before = came.wait_for(lambda: len(out) >= 5, 60)
+            held = list(out)
+    finally:
+        release.set()
+        consumer.join(120)
+    assert before and held == [0, 1, 2, 3, 4], held
+    assert out == list(range(9))
 
 
 @pytest.mark.parametrize("isolated", [False, True])

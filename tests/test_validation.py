@@ -8,7 +8,7 @@ import sys
 
 import pytest
 
-from situ import Assessor, FrameError, assess_records
+from situ import Assessor, Config, FrameError, assess_records
 from situ.frame import LIMITS, parse_frame, parse_road
 from situ.sources import read_records, unreadable_as_records
 
@@ -213,6 +213,40 @@ def test_every_reader_of_json_lines_names_the_unreadable_line(tmp_path, handmade
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
     assert "assessed.jsonl:2: not an assessment: not readable JSON" in r.stderr, r.stderr
+
+
+# --- a limit on the vehicles of a frame (issue 25) -----------------------------------------------
+
+def test_a_frame_with_more_vehicles_than_the_limit_is_a_bad_frame(tmp_path, handmade_records):
+    """docs/FORMATS.md: at most 1000 vehicles per frame by default (situ.config.MAX_VEHICLES);
+    beyond it the frame is bad, named by frame and field, before any vehicle is looked at."""
+    from situ.config import MAX_VEHICLES
+
+    assert MAX_VEHICLES == 1000
+    records = copy.deepcopy(handmade_records[:9])
+    crowd = records[6]                                     # frame 5
+    template = crowd["vehicles"][0]
+    crowd["vehicles"] = [dict(template, ID=f"x{k}") for k in range(MAX_VEHICLES + 1)]
+    path = tmp_path / "crowd.jsonl"
+    path.write_text("".join(json.dumps(r) + "\n" for r in records))
+    out = subprocess.run([sys.executable, "-m", "situ.cli", "run", str(path), "--skip-bad"],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert [json.loads(x)["frame"] for x in out.stdout.splitlines()] == [0, 1, 2, 3, 4, 6, 7]
+    assert (f"{path}: frame 5: field 'vehicles': 1001 vehicles, more than the limit of 1000 per frame"
+            in out.stderr), out.stderr
+    # the limit is configurable: --max-vehicles, Config(max_vehicles=...)
+    raised = subprocess.run([sys.executable, "-m", "situ.cli", "run", str(path), "--max-vehicles", "1001"],
+                            capture_output=True, text=True, timeout=600)
+    assert raised.returncode == 0 and len(raised.stdout.splitlines()) == 8, raised.stderr
+    frame = handmade_records[1]
+    n = len(frame["vehicles"])
+    with pytest.raises(FrameError, match=f"{n} vehicles, more than the limit of {n - 1}") as info:
+        Assessor(config=Config(max_vehicles=n - 1)).feed(frame)
+    assert (info.value.frame, info.value.field) == (0, "vehicles")
+    assert Assessor(config=Config(max_vehicles=n)).feed(frame).frame == 0
+    with pytest.raises(ValueError, match="max_vehicles"):
+        Config(max_vehicles=-1)
 
 
 def test_the_reader_goes_on_after_an_unreadable_line(tmp_path, handmade_records):

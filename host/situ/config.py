@@ -7,6 +7,13 @@ from dataclasses import dataclass, field
 
 _NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 
+#: The most vehicles a frame may list (``Config.max_vehicles``; ``situ run --max-vehicles``). A car's
+#: sensors see about 250 m ahead and behind (long-range radar); a standstill jam packs a vehicle
+#: into every 7 m of a lane (4.5 m of car, 2.5 m of gap), so 1000 vehicles fill 14 lanes over those
+#: 500 m: more than any road has. A larger frame is no scene a car senses but a fault (or an
+#: attack): it would hold gigabytes and minutes of grounding before anything is said about it.
+MAX_VEHICLES = 1000
+
 
 @dataclass(frozen=True)
 class Config:
@@ -22,8 +29,14 @@ class Config:
     budget_ms: float | None = None
     # The language of the divergences' messages (kb/messages/<language>.ini); None: no messages.
     language: str | None = "en"
+    # The most vehicles a frame may list; a frame with more is a bad frame (see MAX_VEHICLES).
+    max_vehicles: int = MAX_VEHICLES
 
     def __post_init__(self):
+        mv = self.max_vehicles
+        if isinstance(mv, bool) or not isinstance(mv, (int, float)) or mv != int(mv) or mv < 0:
+            raise ValueError(f"max_vehicles must be a whole number >= 0, got {mv!r}")
+        object.__setattr__(self, "max_vehicles", int(mv))   # a ROS parameter comes as a float
         for name, value in self.consts.items():
             if not _NAME.match(name):
                 raise ValueError(f"not a KB constant name: {name!r}")

@@ -367,9 +367,10 @@ FRAME_OPTIONAL = {"audio_signal", "gaze"}
 
 def parse_frame(record: dict, *, source: str = "<input>", index: int = 0,
                 road: Road | None = None, previous_t: float | None = None,
-                on_unknown=unknown_on_stderr) -> Frame:
+                on_unknown=unknown_on_stderr, max_vehicles: int | None = None) -> Frame:
     """Validate one frame record and return it typed. Raises FrameError; keys the format does not
-    name go to on_unknown (None: ignored silently)."""
+    name go to on_unknown (None: ignored silently). ``max_vehicles``: the most vehicles the frame
+    may list (situ.config.MAX_VEHICLES by default; checked before any vehicle is looked at)."""
     if isinstance(record, UnreadableRecord):
         err = record.error
         raise FrameError(err.source, index, err.field, err.problem)
@@ -415,6 +416,11 @@ def parse_frame(record: dict, *, source: str = "<input>", index: int = 0,
     raw_vehicles = record["vehicles"]
     if not isinstance(raw_vehicles, list):
         check.fail("vehicles", f"expected a list, got {_kind(raw_vehicles)}")
+    if max_vehicles is None:
+        from .config import MAX_VEHICLES as max_vehicles
+    if len(raw_vehicles) > max_vehicles:
+        check.fail("vehicles", f"{len(raw_vehicles)} vehicles, more than the limit of {max_vehicles} per frame "
+                               "(a car's sensors see far fewer; raise it with --max-vehicles)")
     vehicles = []
     seen: set[str] = set()
     for i, v in enumerate(raw_vehicles):

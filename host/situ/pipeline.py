@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
 from dataclasses import dataclass, replace
 from typing import Iterable, Iterator
 
@@ -135,12 +135,15 @@ class Assessor:
         """Assess records in order, pipelined: (record, assessment, its JSON) for each record, with
         None for a road line. While clingo grounds and solves frame t+1 (it lets go of Python's
         lock), a worker thread drains frame t, writes its JSON, frees its program and loads the
-        Control for the next frame; the output is the same as feed() record by record.
+        Control for the next frame; the output is the same as feed() record by record. Frame t+1 is
+        reasoned on a thread of its own, so frame t comes out as soon as it is drained, not when
+        frame t+1 is done: a slow frame (a big scene) never holds back the frames before it.
 
         A bad record (or a record the source cannot read) raises its FrameError after the
         assessments of the records before it; a new stream() goes on from there (the state is
         the Assessor's)."""
-        with ThreadPoolExecutor(max_workers=1, thread_name_prefix="situ-drain") as worker:
+        with ThreadPoolExecutor(max_workers=1, thread_name_prefix="situ-drain") as worker, \
+                ThreadPoolExecutor(max_workers=1, thread_name_prefix="situ-reason") as reasoner:
             loading = worker.submit(self.reasoner.load)
             queued = None        # (record, Pending): reasoned, not drained yet
 
@@ -171,17 +174,24 @@ class Assessor:
                         yield record, None, None
                         continue
                     started: list = []
+                    grounding: Future = Future()     # set once the previous frame's drain has started
+
+                    def before_ground():
+                        start_drain()
+                        grounding.set_result(None)
+
                     loaded, loading = loading.result(), None
-                    try:
-                        pending = self._reason(frame, loaded, before_ground=start_drain)
-                    finally:
-                        del loaded
-                        if not started:              # it failed before grounding
-                            start_drain()
-                        loading = started[-1]
-                        if queued is not None:       # what was computed comes out, error or not
-                            yield started[0].result()
-                            queued = None
+                    reasoning = reasoner.submit(self._reason, frame, loaded, before_ground)
+                    del loaded
+                    wait([grounding, reasoning], return_when=FIRST_COMPLETED)
+                    if not grounding.done():         # it failed before grounding
+                        start_drain()
+                    loading = started[-1]
+                    if queued is not None:           # what was computed comes out, error or not,
+                        done = started[0].result()   # while this frame grounds and solves
+                        queued = None
+                        yield done
+                    pending = reasoning.result()
                     if pending is None:              # late: the previous assessment, stale
                         stale = self._late(frame)
                         yield record, stale, stale.to_json()
@@ -208,7 +218,7 @@ class Assessor:
             raise ValueError(f"frame number {index!r}: the next frame is number {self.frames_seen} or later")
         self.frames_seen = index + 1
         return parse_frame(record, source=self.source, index=index, road=self.road, previous_t=self.previous_t,
-                           on_unknown=self._unknown)
+                           on_unknown=self._unknown, max_vehicles=self.config.max_vehicles)
 
     def _unknown(self, unknown: UnknownField) -> None:
         """A key the format does not name: ignored, and reported the first time its field is seen."""

@@ -158,8 +158,9 @@ class DriveCounter:
     starts a drive nor makes the next good scene's time go back). Thread-safe (rospy's callbacks
     call it)."""
 
-    def __init__(self) -> None:
+    def __init__(self, max_vehicles: int | None = None) -> None:
         self.lock = threading.Lock()
+        self.max_vehicles = max_vehicles   # the frames' limit (Config.max_vehicles; None: the default)
         self.drive = 0          # 0: the scenes before any road
         self._next = 0          # the index of the next scene of the drive
         self._road: dict | None = None
@@ -194,7 +195,7 @@ class DriveCounter:
         with self.lock:
             road = self._parsed_road
         try:
-            parse_frame(record, road=road, on_unknown=None)
+            parse_frame(record, road=road, on_unknown=None, max_vehicles=self.max_vehicles)
         except Exception:  # noqa: BLE001 - FrameError, or worse: rejected (the worker says why)
             return False
         return True
@@ -243,7 +244,7 @@ class DriveState:
         self.drives = 0
         self.assessed = 0
         self.skipped = 0
-        self.counter = DriveCounter()   # numbers the scenes and roads given without a number
+        self.counter = DriveCounter(config.max_vehicles)   # numbers the scenes (and roads given without a number)
         self._spare = None              # the next drive's assessor, started ahead (warm_up)
         self._closing: list[threading.Thread] = []   # ended drives' assessors, closing
 

@@ -35,6 +35,9 @@ def register(subparsers) -> None:
     p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
                    help="override a KB #const for every drive, e.g. -c retention_ms=4000 (repeatable); "
                         "task relevance is the KB's: -c relevance_ahead_cm=... -c relevance_behind_cm=...")
+    from situ.commands.run import add_max_vehicles
+
+    add_max_vehicles(p)
     p.add_argument("--sweep", action="append", default=[], metavar="NAME=V1,V2,...",
                    help="a parameter sweep: assess every drive under every combination of the values of "
                         "the KB #consts given (repeatable, e.g. --sweep fixation_threshold=50,60,70 "
@@ -51,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
     from situ.commands.run import kb_problem
 
     try:
-        config = Config(consts=parse_consts(args.const))
+        config = Config(consts=parse_consts(args.const), max_vehicles=args.max_vehicles)
     except ValueError as err:
         print(f"situ batch: {err}", file=sys.stderr)
         return 2

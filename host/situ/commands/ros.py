@@ -46,6 +46,9 @@ def register(subparsers) -> None:
                    help="assess no scene before a road has arrived")
     p.add_argument("-c", "--const", action="append", type=_const, default=[], metavar="NAME=VALUE",
                    help="override a KB #const, e.g. -c fixation_threshold=70 (repeatable)")
+    from situ.commands.run import add_max_vehicles
+
+    add_max_vehicles(p)   # also the private parameter ~max_vehicles
     p.add_argument("--name", default="situ", help="node name (default: situ)")
     from situ.sinks.foxglove_live import add_arguments as add_live_arguments
 
@@ -122,7 +125,7 @@ def run(args: argparse.Namespace) -> int:
         if value is not None:
             defaults[key] = value
     try:
-        config = Config(consts=dict(args.const))
+        config = Config(consts=dict(args.const), max_vehicles=args.max_vehicles)
     except ValueError as err:
         print(f"situ ros: {err}", file=sys.stderr)
         return 2

@@ -32,7 +32,29 @@ def register(sub) -> None:
     p.add_argument("--max-rss-mb", type=float, default=1024.0, metavar="MB",
                    help="also replace the child process as soon as its resident memory passes MB "
                         "(big scenes intern ~1.2 MB of symbols per frame at 200 vehicles)")
+    add_max_vehicles(p)
     p.set_defaults(func=run)
+
+
+def add_max_vehicles(parser) -> None:
+    """--max-vehicles N: the most vehicles a frame may list (Config.max_vehicles)."""
+    from ..config import MAX_VEHICLES
+
+    parser.add_argument("--max-vehicles", type=_whole, default=MAX_VEHICLES, metavar="N",
+                        help=f"the most vehicles a frame may list; a frame with more is a bad frame (default "
+                             f"{MAX_VEHICLES}: more than a car's sensors see in a jam on 14 lanes, docs/FORMATS.md)")
+
+
+def _whole(text: str) -> int:
+    import argparse
+
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {text!r}")
+    return value
 
 
 def positive_ms(text: str) -> float:
@@ -134,7 +156,8 @@ def run(args) -> int:
     from ..messages import MessageError, Messages
 
     try:
-        config = Config(consts=parse_consts(args.const), budget_ms=args.budget_ms, language=args.lang)
+        config = Config(consts=parse_consts(args.const), budget_ms=args.budget_ms, language=args.lang,
+                        max_vehicles=args.max_vehicles)
     except ValueError as err:
         print(f"situ: {err}", file=sys.stderr)
         return 2
