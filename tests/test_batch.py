@@ -163,3 +163,103 @@ def test_digest_reads_the_kb_outputs():
     assert d["ego_lc"] == (-3, -2, "empty(-2)")
     assert d["relevant"] == ["v1"]
     assert d["scores"] == {"l1": 0.5, "l2": 1.0, "l3": 0.0, "l9": 0.25}
+
+
+# --- an interrupted rerun leaves a consistent directory; --resume finishes it (issue 25) ----------
+
+def _situ(*args: str, timeout: float = 600):
+    import subprocess
+    import sys
+
+    return subprocess.run([sys.executable, "-m", "situ.cli", *args], capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def test_a_killed_rerun_is_refused_by_report_and_finished_by_resume(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from processes import kill_session
+
+    inputs = write_study(tmp_path / "in", 4, duration=1.5)
+    out = tmp_path / "out"
+    first = _situ("batch", str(tmp_path / "in"), "--out", str(out), "--workers", "1", "--no-progress")
+    assert first.returncode == 0, first.stderr
+    results = {p.stem: out / "drives" / f"{p.stem}.result.json" for p in inputs}
+    before = {name: f.stat().st_mtime_ns for name, f in results.items()}
+
+    # the same study again into the same directory, SIGKILLed once a drive has finished anew
+    err = open(tmp_path / "rerun.err", "wb")
+    rerun = subprocess.Popen([sys.executable, "-m", "situ.cli", "batch", str(tmp_path / "in"), "--out", str(out),
+                              "--workers", "1", "--no-progress"], stdout=subprocess.DEVNULL, stderr=err,
+                             start_new_session=True)
+    err.close()
+    try:
+        deadline = time.monotonic() + 300
+
+        def anew():
+            return [n for n, f in results.items() if f.exists() and f.stat().st_mtime_ns != before[n]]
+
+        while not anew():
+            assert rerun.poll() is None and time.monotonic() < deadline, (tmp_path / "rerun.err").read_text()
+            time.sleep(0.05)
+        os.killpg(rerun.pid, signal.SIGKILL)
+    finally:
+        kill_session(rerun)
+    finished = anew()
+    assert 0 < len(finished) < len(inputs), finished      # killed midway
+    meta = json.loads((out / "batch.json").read_text())
+    assert meta["complete"] is False                       # the directory says so
+    assert not (out / "summary.csv").exists() and not (out / "summary.parquet").exists()
+
+    report = _situ("report", str(out), "--out", str(tmp_path / "report.html"))
+    assert report.returncode == 2 and "Traceback" not in report.stderr, report.stderr
+    assert "has not finished" in report.stderr and "--resume" in report.stderr, report.stderr
+    assert not (tmp_path / "report.html").exists()
+
+    # --resume: only the drives without a finished result are assessed
+    kept = {n: results[n].stat().st_mtime_ns for n in finished}
+    kept_frames = {n: (out / "drives" / f"{n}.jsonl").stat().st_mtime_ns for n in finished}
+    resumed = _situ("batch", str(tmp_path / "in"), "--out", str(out), "--workers", "1", "--no-progress",
+                    "--resume")
+    assert resumed.returncode == 0, resumed.stderr
+    assert f"({len(finished)} finished before, not assessed again)" in resumed.stderr, resumed.stderr
+    assert {n: results[n].stat().st_mtime_ns for n in finished} == kept
+    assert {n: (out / "drives" / f"{n}.jsonl").stat().st_mtime_ns for n in finished} == kept_frames
+    meta = json.loads((out / "batch.json").read_text())
+    assert meta["complete"] is True
+    assert sorted(d["drive"] for d in meta["drives"] if d.get("resumed")) == sorted(finished)
+    summary = pd.read_csv(out / "summary.csv")
+    assert sorted(summary["drive"].unique()) == sorted(results) and (summary["status"] == "ok").all()
+    for name in results:   # every drive's file is whole: one line per frame of its input
+        frames = sum(1 for line in (tmp_path / "in" / f"{name}.jsonl").read_text().splitlines()
+                     if '"road"' not in line[:12])
+        assert len((out / "drives" / f"{name}.jsonl").read_text().splitlines()) == frames
+    report = _situ("report", str(out), "--out", str(tmp_path / "report.html"))
+    assert report.returncode == 0, report.stderr
+
+
+def test_resume_needs_the_same_study(tmp_path):
+    write_study(tmp_path / "in", 1, duration=1.0)
+    out = tmp_path / "out"
+    none = _situ("batch", str(tmp_path / "in"), "--out", str(out), "--workers", "1", "--no-progress", "--resume")
+    assert none.returncode == 2 and "holds no `situ batch` run to resume" in none.stderr, none.stderr
+    assert _situ("batch", str(tmp_path / "in"), "--out", str(out), "--workers", "1", "--no-progress").returncode == 0
+    other = _situ("batch", str(tmp_path / "in"), "--out", str(out), "--workers", "1", "--no-progress", "--resume",
+                  "-c", "fixation_threshold=70")
+    assert other.returncode == 2 and "was started with other settings" in other.stderr, other.stderr
+
+
+def test_report_refuses_a_summary_that_lists_a_missing_drive(tmp_path):
+    """A directory whose summary lists an assessed drive whose file is gone (an older situ's
+    interrupted rerun) is refused, not reported with the drive silently left out."""
+    write_study(tmp_path / "in", 2, duration=1.0)
+    out = tmp_path / "out"
+    assert _situ("batch", str(tmp_path / "in"), "--out", str(out), "--workers", "1", "--no-progress").returncode == 0
+    (out / "drives" / "drive_001.jsonl").unlink()
+    report = _situ("report", str(out), "--out", str(tmp_path / "report.html"))
+    assert report.returncode == 2 and "Traceback" not in report.stderr, report.stderr
+    assert "lists drive drive_001 as assessed" in report.stderr, report.stderr

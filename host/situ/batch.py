@@ -34,6 +34,14 @@ assesses every drive under every combination of the KB #const values (one task p
 setting): the rows get a ``setting`` column (``fixation_threshold=50,retention_ms=4000``) and one
 ``c_<name>`` column per swept constant, and the per-frame files go to
 ``DIR/drives/<setting>/<name>.jsonl``.
+
+A study directory is always consistent. A run first writes ``DIR/batch.json`` with
+``"complete": false`` (and the inputs and settings it assesses) and removes the old summary; each
+drive, once finished, leaves ``<name>.result.json`` beside its ``<name>.jsonl`` (its summary rows,
+written last and atomically); only when every drive is finished are ``summary.*`` and
+``batch.json`` (``"complete": true``) written. A run that was killed leaves a directory that says
+it is incomplete (`situ report` refuses it, see ``study_problem``); ``resume=True`` (`situ batch
+--resume`) assesses only the drives without a finished result and writes the summary of all.
 """
 
 from __future__ import annotations
@@ -468,13 +476,13 @@ def assess_drive(
     <name>.jsonl.partial for inspection."""
     started = time.perf_counter()
     started_wall = time.time()
-    drives = Path(out_dir) / "drives"
-    if setting:
-        drives = drives / setting_name(setting)
+    drives = _drives_dir(out_dir, setting)
     drives.mkdir(parents=True, exist_ok=True)
     final = drives / f"{name}.jsonl"
     partial = drives / f"{name}.jsonl.partial"
     attempt = drives / f".{name}.jsonl.{os.getpid()}-{uuid.uuid4().hex[:8]}.tmp"
+    result_file = drives / f"{name}{RESULT_SUFFIX}"
+    result_file.unlink(missing_ok=True)   # first: the drive is not finished until it is written again
     final.unlink(missing_ok=True)
     partial.unlink(missing_ok=True)
     config = _with_setting(config, setting)
@@ -502,7 +510,7 @@ def assess_drive(
     for row in rows:
         row["drive"], row["path"] = name, str(path)
         _mark_setting(row, setting)
-    return {
+    result = {
         "drive": name,
         "setting": setting_name(setting) if setting else None,
         "rows": rows,
@@ -510,6 +518,48 @@ def assess_drive(
         "elapsed": time.perf_counter() - started,
         "pid": os.getpid(),
     }
+    # the drive is finished (for --resume) once this is written, after its per-frame file
+    _write_atomically(result_file, json.dumps(result, default=_plain) + "\n")
+    return result
+
+
+RESULT_SUFFIX = ".result.json"   # a finished drive's summary rows, beside its <name>.jsonl
+
+
+def _drives_dir(out_dir: str | os.PathLike, setting: dict[str, int] | None) -> Path:
+    drives = Path(out_dir) / "drives"
+    return drives / setting_name(setting) if setting else drives
+
+
+def _plain(value: Any) -> Any:
+    """json.dumps' fallback for the numpy and pandas scalars a row may hold."""
+    if hasattr(value, "item"):
+        return value.item()
+    return None if value is None or value != value else str(value)
+
+
+def _write_atomically(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.{os.getpid()}-{uuid.uuid4().hex[:8]}.tmp")
+    with tmp.open("w", encoding="utf-8") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def _finished_result(out_dir: Path, name: str, setting: dict[str, int] | None) -> dict | None:
+    """The result a finished drive left (see assess_drive), or None: none, unreadable, or an ok
+    drive whose per-frame file is missing."""
+    drives = _drives_dir(out_dir, setting)
+    try:
+        result = json.loads((drives / f"{name}{RESULT_SUFFIX}").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if not isinstance(result, dict) or not isinstance(result.get("rows"), list) or not result["rows"]:
+        return None
+    if result["rows"][0].get("status") == "ok" and not (drives / f"{name}.jsonl").is_file():
+        return None
+    return result
 
 
 def _remove_stale_attempts(drives: Path, name: str, before: float) -> None:
@@ -589,21 +639,28 @@ def run_on_client(
     config: Any = None,
     progress: bool = True,
     settings: list[dict[str, int]] | None = None,
+    resume: bool = False,
 ) -> list[dict]:
     """Submit one task per drive (per drive and setting for a sweep) to `client`; return the
-    results in input order (setting by setting)."""
+    results in input order (setting by setting). With ``resume``, a drive that has a finished
+    result in `out_dir` (see _finished_result) is not assessed again: its result is taken, with
+    ``"resumed": True``."""
     from distributed import as_completed
 
     token = uuid.uuid4().hex[:8]
     settings = settings or [{}]
     jobs = [(setting, str(p), name) for setting in settings for p, name in zip(paths, names)]
     futures = {}
+    results: dict[int, dict] = {}
     for k, (setting, path, name) in enumerate(jobs):
+        done = _finished_result(out_dir, name, setting or None) if resume else None
+        if done is not None:
+            results[k] = {**done, "resumed": True}
+            continue
         label = f"{setting_name(setting)}/{name}" if setting else name
         fut = client.submit(assess_drive, path, name, str(out_dir), config, setting or None,
                             key=f"assess-{label}-{token}", pure=False)
         futures[fut] = k
-    results: dict[int, dict] = {}
     for fut in _progress(as_completed(futures), len(futures), progress):
         k = futures[fut]
         setting, path, name = jobs[k]
@@ -626,10 +683,14 @@ def run_batch(
     config: Any = None,
     progress: bool = True,
     sweep: dict[str, list[int]] | None = None,
+    resume: bool = False,
 ):
     """Assess every recording (under every setting of `sweep`, see parse_sweep), write
     DIR/drives/*.jsonl (DIR/drives/<setting>/*.jsonl), DIR/summary.{parquet,csv} and
-    DIR/batch.json (run metadata and timings); return the summary DataFrame."""
+    DIR/batch.json (run metadata and timings); return the summary DataFrame. The directory says
+    it is incomplete until the end (see the module's doc); ``resume``: go on with an incomplete
+    (or complete) run of the same inputs and settings in DIR, assessing only the drives without
+    a finished result."""
     inputs = list(inputs)
     problem = input_problem(inputs)
     if problem:                   # before a cluster starts or anything is written
@@ -639,17 +700,25 @@ def run_batch(
         raise ValueError("no recordings found in the inputs")
     names = drive_names(paths)
     out = Path(out_dir).absolute()
+    study = _study(paths, config, sweep)
+    if resume:
+        problem = resume_problem(out, study)
+        if problem:
+            raise ValueError(problem)
     started = time.perf_counter()
     with dask_client(workers, scheduler) as client:
         out.mkdir(parents=True, exist_ok=True)   # once the scheduler answers
+        _mark_incomplete(out, study, keep_results=resume)
         n_workers = len(client.scheduler_info(n_workers=-1).get("workers", {}))
         results = run_on_client(
             client, paths, names, out, config=config, progress=progress,
-            settings=sweep_settings(sweep),
+            settings=sweep_settings(sweep), resume=resume,
         )
     wall = time.perf_counter() - started
     df = write_summary([row for r in results for row in r["rows"]], out)
     meta = {
+        "complete": True,
+        "study": study,
         "inputs": [str(p) for p in paths],
         "scheduler": scheduler or "local",
         "workers": n_workers,
@@ -658,12 +727,75 @@ def run_batch(
         "drives": [
             {"drive": r["drive"], **({"setting": r.get("setting")} if sweep else {}), "frames": r["frames"],
              "seconds": None if r["elapsed"] is None else round(r["elapsed"], 3),
-             "status": r["rows"][0]["status"]}
+             "status": r["rows"][0]["status"], **({"resumed": True} if r.get("resumed") else {})}
             for r in results
         ],
     }
-    (out / "batch.json").write_text(json.dumps(meta, indent=2) + "\n", encoding="utf-8")
+    _write_atomically(out / "batch.json", json.dumps(meta, indent=2, default=_plain) + "\n")
     return df
+
+
+def _study(paths: list[Path], config: Any, sweep: dict[str, list[int]] | None) -> dict:
+    """What a run assesses: the inputs and the settings (a resumed run must have the same)."""
+    from situ.config import Config
+
+    return {"inputs": [str(p) for p in paths], "config": dataclasses.asdict(config or Config()),
+            "sweep": {k: list(v) for k, v in (sweep or {}).items()}}
+
+
+def _mark_incomplete(out: Path, study: dict, keep_results: bool = False) -> None:
+    """Before any drive is touched: DIR says its run is incomplete, and no old summary is left to
+    list drives that are being assessed again; nor (unless resuming) an old drive's result that
+    a later --resume would take as this run's."""
+    _write_atomically(out / "batch.json", json.dumps(
+        {"complete": False, "study": study,
+         "note": "this `situ batch` run has not finished (killed, or still running); "
+                 "`situ batch ... --resume` finishes it"}, indent=2) + "\n")
+    for name in ("summary.parquet", "summary.csv"):
+        (out / name).unlink(missing_ok=True)
+    if not keep_results:
+        for p in (out / "drives").rglob(f"*{RESULT_SUFFIX}"):
+            p.unlink(missing_ok=True)
+
+
+def _read_meta(out: Path) -> dict | None:
+    try:
+        meta = json.loads((out / "batch.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    return meta if isinstance(meta, dict) else None
+
+
+def resume_problem(out: Path, study: dict) -> str | None:
+    """Why `situ batch --resume` cannot go on in DIR with these inputs and settings, or None."""
+    meta = _read_meta(Path(out))
+    if meta is None or not isinstance(meta.get("study"), dict):
+        return (f"--resume: {out} holds no `situ batch` run to resume (no batch.json of this version); "
+                "run without --resume")
+    old = meta["study"]
+    for key, what in (("inputs", "recordings"), ("config", "settings (-c, --max-vehicles)"), ("sweep", "sweep")):
+        if json.dumps(old.get(key), sort_keys=True) != json.dumps(study[key], sort_keys=True, default=_plain):
+            return (f"--resume: {out} was started with other {what}; resume it with the same inputs and "
+                    "options, or run without --resume")
+    return None
+
+
+def resumed_drives(out: str | os.PathLike) -> int:
+    """How many drives of DIR's last run were taken from before (--resume), not assessed again."""
+    meta = _read_meta(Path(out)) or {}
+    return sum(1 for d in meta.get("drives", []) if isinstance(d, dict) and d.get("resumed"))
+
+
+def study_problem(out: str | os.PathLike) -> str | None:
+    """Why the study directory DIR cannot be reported on as it is (its run has not finished, or
+    its summary lists a drive whose file is missing), or None."""
+    out = Path(out)
+    meta = _read_meta(out)
+    if meta is not None and meta.get("complete") is False:
+        return (f"{out}: the `situ batch` run that writes it has not finished (killed, or still running): "
+                f"its drives and summary are incomplete; finish it with `situ batch INPUTS --out {out} "
+                "--resume` (the same inputs and options)")
+    return None
 
 
 # --------------------------------------------------------------------------- scaling benchmark

@@ -90,6 +90,9 @@ def load_results(results: str | os.PathLike, records: list[dict] | None = None) 
     if p.is_dir():
         import pandas as pd
 
+        problem = _batch.study_problem(p)
+        if problem:
+            raise ValueError(problem)
         if (p / "summary.parquet").exists():
             summary = pd.read_parquet(p / "summary.parquet")
         elif (p / "summary.csv").exists():
@@ -105,6 +108,10 @@ def load_results(results: str | os.PathLike, records: list[dict] | None = None) 
                 label, f = name, p / "drives" / f"{name}.jsonl"
             if label not in drives and f.exists():
                 drives[label] = f
+            elif label not in drives and "status" in summary and str(summary["status"].iloc[i]) == "ok":
+                raise ValueError(f"{p}: the summary lists drive {label} as assessed, but {f} is missing: the "
+                                 "directory is inconsistent; assess it again (`situ batch ... --out "
+                                 f"{p}`, or --resume)")
         return {"kind": "batch", "dir": p, "summary": summary, "drives": drives}
     if not p.exists():
         raise ValueError(f"{p}: no such file or directory")

@@ -38,6 +38,10 @@ def register(subparsers) -> None:
     from situ.commands.run import add_max_vehicles
 
     add_max_vehicles(p)
+    p.add_argument("--resume", action="store_true",
+                   help="go on with the run in --out DIR that did not finish (killed): assess only the drives "
+                        "without a finished result, then write the summary of all (the same inputs and "
+                        "options as that run)")
     p.add_argument("--sweep", action="append", default=[], metavar="NAME=V1,V2,...",
                    help="a parameter sweep: assess every drive under every combination of the values of "
                         "the KB #consts given (repeatable, e.g. --sweep fixation_threshold=50,60,70 "
@@ -98,7 +102,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         df = batch.run_batch(
             args.inputs, args.out, workers=args.workers, scheduler=args.scheduler,
-            progress=not args.no_progress, config=config, sweep=sweep,
+            progress=not args.no_progress, config=config, sweep=sweep, resume=args.resume,
         )
     except ValueError as err:
         print(f"situ batch: {err}", file=sys.stderr)
@@ -108,8 +112,10 @@ def run(args: argparse.Namespace) -> int:
     failed = drives[drives["status"] != "ok"]
     what = "drive runs" if sweep else "drives"
     settings = f" ({len(batch.sweep_settings(sweep))} settings)" if sweep else ""
-    print(f"situ batch: {len(drives) - len(failed)} {what} ok, {len(failed)} failed{settings}; "
-          f"{len(df)} rows -> {args.out}/summary.parquet, summary.csv", file=sys.stderr)
+    resumed = batch.resumed_drives(args.out) if args.resume else 0
+    print(f"situ batch: {len(drives) - len(failed)} {what} ok, {len(failed)} failed{settings}"
+          + (f" ({resumed} finished before, not assessed again)" if args.resume else "")
+          + f"; {len(df)} rows -> {args.out}/summary.parquet, summary.csv", file=sys.stderr)
     for _, row in failed.iterrows():
         where = f"{row['setting']}/" if sweep else ""
         print(f"  {where}{row['drive']}: {row['error']}", file=sys.stderr)

@@ -38,6 +38,11 @@ def results_problem(results: str) -> str | None:
     if not path.exists():
         return f"situ report: {results}: no such file or directory"
     if path.is_dir():
+        from situ.batch import study_problem
+
+        problem = study_problem(path)
+        if problem:
+            return f"situ report: {problem}"
         if (path / "summary.parquet").exists() or (path / "summary.csv").exists():
             return None
         if (path / "metadata.yaml").exists():
