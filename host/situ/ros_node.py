@@ -413,7 +413,7 @@ class SituNode:
         with self._arrival_lock:   # numbered and handed over in one go: the slot keeps their order
             valid = record is not None and counter.valid(record)   # against the road that came before it
             number = counter.scene(getattr(msg, "t", None), valid=valid)
-            self.slot.put((number, msg))
+            self.slot.put((number, msg, record))   # converted once: the worker takes the record
 
     def _on_road(self, msg) -> None:
         from situ.frame import parse_road
@@ -485,13 +485,13 @@ class SituNode:
         if self.live is not None:
             self.live.write(record, None)
 
-    def _handle_scene(self, number: tuple[int, int], msg) -> None:
+    def _handle_scene(self, number: tuple[int, int], msg, record: dict | None = None) -> None:
         rospy = self.rospy
         if self.settings["wait_for_road"] and self.state.road is None:
             rospy.logwarn_throttle(10.0, "situ: waiting for a road on %s" % self.settings["road_topic"])
             return
         try:
-            record = rosmsg.scene_to_record(msg)
+            record = rosmsg.scene_to_record(msg) if record is None else record
         except Exception as err:  # noqa: BLE001 - a message object we cannot read
             self.malformed += 1
             rospy.logwarn(f"situ: skipping a scene that does not convert: {err!r}")
