@@ -8,7 +8,7 @@ import sys
 
 import pytest
 
-from situ import Assessor, FrameError, assess_records
+from situ import Assessor, Config, FrameError, assess_records
 from situ.frame import LIMITS, parse_frame, parse_road
 from situ.sources import read_records, unreadable_as_records
 
@@ -163,6 +163,96 @@ def test_skip_bad_goes_on_after_an_unreadable_line(tmp_path, handmade_records, r
     assert stopped.returncode == 1
     assert len(stopped.stdout.splitlines()) == 49
     assert "stopped after 49 assessed frames" in stopped.stderr
+
+
+# JSON that Python's reader does not take (or that breaks what follows it) is a bad line like any
+# other (issue 25): a value nested 10,000 deep (RecursionError in json.loads), 500 deep in a key the
+# format does not name (read, but pickling it to the assessor's child process overflows), an
+# integer of 100,000 digits (more than sys.get_int_max_str_digits(), 4300: ValueError).
+UNREADABLE_LINES = {
+    "nested_10000_deep": ('{"t": ' + "[" * 10_000 + "]" * 10_000 + "}", "nested more than 64 levels deep"),
+    "nested_500_deep_in_an_unknown_key": (None, "nested more than 64 levels deep"),
+    "a_100000_digit_number": ('{"t": ' + "1" * 100_000 + "}", "a number of more than 4300 digits"),
+}
+
+
+@pytest.mark.parametrize("kind", sorted(UNREADABLE_LINES))
+def test_json_python_cannot_read_is_a_bad_line(tmp_path, handmade_records, kind):
+    line, problem = UNREADABLE_LINES[kind]
+    lines = [json.dumps(r) for r in handmade_records[:61]]
+    if line is None:
+        line = lines[50][:-1] + ', "extra": ' + "[" * 500 + "]" * 500 + "}"
+    lines[50] = line
+    path = tmp_path / "deep.jsonl"
+    path.write_text("\n".join(lines) + "\n")
+    out = subprocess.run([sys.executable, "-m", "situ.cli", "run", str(path), "--skip-bad"],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0 and "Traceback" not in out.stderr, out.stderr
+    assert [json.loads(x)["frame"] for x in out.stdout.splitlines()] == list(range(49)) + list(range(50, 60))
+    assert f"situ: skipped bad frame: {path}:51: frame 49: not readable JSON ({problem}" in out.stderr, out.stderr
+    stopped = subprocess.run([sys.executable, "-m", "situ.cli", "run", str(path)],
+                             capture_output=True, text=True, timeout=300)
+    assert stopped.returncode == 1 and "Traceback" not in stopped.stderr, stopped.stderr
+    assert len(stopped.stdout.splitlines()) == 49                 # the frames before it are written
+    assert f"situ: bad input: {path}:51: frame 49: not readable JSON ({problem}" in stopped.stderr
+
+
+@pytest.mark.parametrize("kind", sorted(UNREADABLE_LINES))
+def test_every_reader_of_json_lines_names_the_unreadable_line(tmp_path, handmade_records, kind):
+    """The readers of assessments (situ report) and of a recording's map name the line too."""
+    from situ.report import read_assessments
+    from situ.sources.maps import map_of
+
+    line, problem = UNREADABLE_LINES[kind]
+    if line is None:
+        line = '{"frame": 0, "extra": ' + "[" * 500 + "]" * 500 + "}"
+    path = tmp_path / "assessed.jsonl"
+    path.write_text('{"frame": 0, "t": 0.0}\n' + line + "\n")
+    with pytest.raises(ValueError, match=rf"assessed.jsonl:2: not an assessment: not readable JSON \({problem}"):
+        read_assessments(path)
+    first = tmp_path / "first.jsonl"
+    first.write_text(line + "\n")
+    assert map_of(first) is None
+    r = subprocess.run([sys.executable, "-m", "situ.cli", "report", str(path), "--out", str(tmp_path / "r.html")],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert "assessed.jsonl:2: not an assessment: not readable JSON" in r.stderr, r.stderr
+
+
+# --- a limit on the vehicles of a frame (issue 25) -----------------------------------------------
+
+def test_a_frame_with_more_vehicles_than_the_limit_is_a_bad_frame(tmp_path, handmade_records):
+    """docs/FORMATS.md: at most 1000 vehicles per frame by default (situ.config.MAX_VEHICLES);
+    beyond it the frame is bad, named by frame and field, before any vehicle is looked at."""
+    from situ.config import MAX_VEHICLES
+
+    assert MAX_VEHICLES == 1000
+    records = copy.deepcopy(handmade_records[:9])
+    crowd = records[6]                                     # frame 5
+    template = crowd["vehicles"][0]
+    crowd["vehicles"] = [dict(template, ID=f"x{k}") for k in range(MAX_VEHICLES + 1)]
+    path = tmp_path / "crowd.jsonl"
+    path.write_text("".join(json.dumps(r) + "\n" for r in records))
+    out = subprocess.run([sys.executable, "-m", "situ.cli", "run", str(path), "--skip-bad"],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert [json.loads(x)["frame"] for x in out.stdout.splitlines()] == [0, 1, 2, 3, 4, 6, 7]
+    assert (f"{path}: frame 5: field 'vehicles': 1001 vehicles, more than the limit of 1000 per frame"
+            in out.stderr), out.stderr
+    # the limit is configurable: --max-vehicles, Config(max_vehicles=...)
+    raised = subprocess.run([sys.executable, "-m", "situ.cli", "run", str(path), "--max-vehicles", "1001"],
+                            capture_output=True, text=True, timeout=600)
+    assert raised.returncode == 0 and len(raised.stdout.splitlines()) == 8, raised.stderr
+    frame = handmade_records[1]
+    n = len(frame["vehicles"])
+    with pytest.raises(FrameError, match=f"{n} vehicles, more than the limit of {n - 1}") as info:
+        Assessor(config=Config(max_vehicles=n - 1)).feed(frame)
+    assert (info.value.frame, info.value.field) == (0, "vehicles")
+    assert Assessor(config=Config(max_vehicles=n)).feed(frame).frame == 0
+    with pytest.raises(ValueError, match="max_vehicles"):
+        Config(max_vehicles=-1)
+
+
 
 
 @pytest.mark.slow   # a subprocess or many assessments: make test, not make check

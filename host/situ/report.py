@@ -15,7 +15,6 @@ from __future__ import annotations
 import base64
 import html
 import io
-import json
 import os
 from collections import Counter
 from pathlib import Path
@@ -24,6 +23,7 @@ from typing import Any
 from situ import batch as _batch
 from situ import scene_view as sv
 from situ.messages import ReportWords
+from situ.sources.jsonl import JSONLineError, parse_json_line
 
 _WORDS: dict[str, ReportWords] = {}
 
@@ -61,9 +61,9 @@ def read_assessments(path: str | os.PathLike) -> list[dict]:
         for n, line in enumerate(f, 1):
             if line.strip():
                 try:
-                    out.append(json.loads(line))
-                except json.JSONDecodeError as err:
-                    raise ValueError(f"{path}:{n}: not an assessment (JSON): {err}") from None
+                    out.append(parse_json_line(line))
+                except JSONLineError as err:
+                    raise ValueError(f"{path}:{n}: not an assessment: {err}") from None
     return out
 
 
@@ -103,6 +103,9 @@ def load_results(results: str | os.PathLike, records: list[dict] | None = None) 
     if p.is_dir():
         import pandas as pd
 
+        problem = _batch.study_problem(p)
+        if problem:
+            raise ValueError(problem)
         if (p / "summary.parquet").exists():
             summary = pd.read_parquet(p / "summary.parquet")
         elif (p / "summary.csv").exists():
@@ -118,6 +121,10 @@ def load_results(results: str | os.PathLike, records: list[dict] | None = None) 
                 label, f = name, p / "drives" / f"{name}.jsonl"
             if label not in drives and f.exists():
                 drives[label] = f
+            elif label not in drives and "status" in summary and str(summary["status"].iloc[i]) == "ok":
+                raise ValueError(f"{p}: the summary lists drive {label} as assessed, but {f} is missing: the "
+                                 "directory is inconsistent; assess it again (`situ batch ... --out "
+                                 f"{p}`, or --resume)")
         return {"kind": "batch", "dir": p, "summary": summary, "drives": drives}
     if not p.exists():
         raise ValueError(f"{p}: no such file or directory")
@@ -408,7 +415,6 @@ def _draw_birdseye(ax, a: dict, centres: dict[int, float], label: str, records_b
     if centres:
         ax.set_ylim(min(centres.values()) - w * 0.75, max(centres.values()) + w * 0.75)
     ax.set_yticks([])
-    aw = a.get("awareness") or {}
 
     def fmt(level, v):
         return f"blank ({words().level(level, 'blank') or 'not defined'})" if v is None else f"{v:.2f}"
@@ -536,8 +542,8 @@ def divergence_line(counts: Any) -> str:
     "2 phantom gap, 1 forgotten vehicle", most first."""
     if isinstance(counts, str):
         try:
-            counts = json.loads(counts)
-        except json.JSONDecodeError:
+            counts = parse_json_line(counts)
+        except ValueError:   # JSONLineError
             return counts
     if not isinstance(counts, dict) or not counts:
         return "none"
@@ -705,8 +711,8 @@ def plot_distributions(summary) -> list[tuple[str, str]]:
         totals = Counter()
         for js in part["divergence_kinds"].dropna():
             try:
-                totals.update(json.loads(js))
-            except (TypeError, json.JSONDecodeError):
+                totals.update(parse_json_line(js))
+            except (TypeError, ValueError):   # JSONLineError, or not a dict of counts
                 pass
         per_group.append(totals)
     kinds = sorted({k for t in per_group for k in t if t[k]})
