@@ -106,6 +106,11 @@ def produced(handmade_records) -> set[str]:
     late = assessor.feed(handmade_records[2])
     assert late.stale and late.late
     paths |= key_paths(late.to_dict())
+    asked = Assessor(source="handmade", config=Config(sagat=True))     # situ run --sagat
+    for record in handmade_records[:3]:
+        a = asked.feed(record)
+        if a is not None:
+            paths |= key_paths(a.to_dict())
     return paths
 
 

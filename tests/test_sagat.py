@@ -261,7 +261,40 @@ def test_drain_gives_every_query_both_views_or_null():
     ]
 
 
-def test_every_query_of_the_handmade_drive_is_answered_in_both_views(handmade_assessments):
+@pytest.fixture(scope="module")
+def handmade_with_sagat(handmade_records):
+    from situ import assess_records
+    from situ.config import Config
+    return [a.to_dict() for a in assess_records(handmade_records, source="handmade", config=Config(sagat=True))]
+
+
+def test_sagat_answers_only_when_asked(handmade_assessments, handmade_with_sagat):
+    """The default output has no `sagat` key (kb/tasks/sagat.lp is not even ground), Config(sagat=True)
+    (situ run --sagat) gives every frame its list; everything else stays the same."""
+    from situ.kb import host_statements
+    assert all("sagat" not in a for a in handmade_assessments)
+    assert all(isinstance(a["sagat"], list) for a in handmade_with_sagat)
+    assert sum(len(a["sagat"]) for a in handmade_with_sagat) > 0
+    assert [{k: v for k, v in a.items() if k != "sagat"} for a in handmade_with_sagat] == handmade_assessments
+    files = {s.location.begin.filename.rsplit("/kb/", 1)[-1] for s in host_statements(False)}
+    assert "tasks/sagat.lp" not in files and "tasks/sagat.lp" in \
+        {s.location.begin.filename.rsplit("/kb/", 1)[-1] for s in host_statements(True)}
+    assert not any("sagat" in str(s) for s in host_statements(False))
+
+
+def test_situ_run_sagat_flag(tmp_path):
+    drive = write_drive(tmp_path / "d.jsonl", takeover_drive(seed=0, duration=1.0, rate=4.0))
+    plain, asked = tmp_path / "plain.jsonl", tmp_path / "asked.jsonl"
+    assert main(["run", str(drive), "--out", str(plain), "--recycle-every", "0"]) == 0
+    assert main(["run", str(drive), "--out", str(asked), "--sagat", "--recycle-every", "0"]) == 0
+    plain_rows = [json.loads(x) for x in plain.read_text(encoding="utf-8").splitlines()]
+    asked_rows = [json.loads(x) for x in asked.read_text(encoding="utf-8").splitlines()]
+    assert len(plain_rows) == len(asked_rows) == 4
+    assert all("sagat" not in r for r in plain_rows) and all(r["sagat"] for r in asked_rows)
+
+
+def test_every_query_of_the_handmade_drive_is_answered_in_both_views(handmade_with_sagat):
+    handmade_assessments = handmade_with_sagat
     seen = set()
     for a in handmade_assessments:
         probes = a["sagat"]

@@ -189,13 +189,15 @@ class Assessment:
     awareness: Awareness
     stale: bool = False        # True: the previous assessment, carried because this frame was late
     late: bool = False
-    # The KB's SAGAT queries (sagat/5): {"query", "level", "truth" (world), "predicted" (driver)}
-    sagat: list[dict] = field(default_factory=list)
+    # The KB's SAGAT queries (sagat/5): {"query", "level", "truth" (world), "predicted" (driver)};
+    # None (no `sagat` key in the output) when they were not asked for (Config.sagat)
+    sagat: list[dict] | None = None
 
     def to_dict(self) -> dict:
         out = {"frame": self.frame, "t": self.t, "world": self.world.to_dict(),
-               "driver": self.driver.to_dict(), "awareness": self.awareness.to_dict(),
-               "sagat": self.sagat}
+               "driver": self.driver.to_dict(), "awareness": self.awareness.to_dict()}
+        if self.sagat is not None:
+            out["sagat"] = self.sagat
         if self.stale or self.late:
             out["stale"] = self.stale
             out["late"] = self.late
@@ -246,9 +248,10 @@ def causes(model: Model) -> dict[tuple[clingo.Symbol, clingo.Symbol], list[dict]
 
 
 def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tuple[float, float]],
-          messages=None) -> Assessment:
+          messages=None, sagat: bool = True) -> Assessment:
     """The assessment from a model's shown atoms (kb.HOST_SHOW), decoded by position: the view is
-    the first argument of a scene atom; kinds, levels, fluents and events are decoded generically."""
+    the first argument of a scene atom; kinds, levels, fluents and events are decoded generically.
+    With sagat False, the assessment has no SAGAT answers (`sagat` None: not asked for)."""
     views: dict[str, View] = {"world": View(), "driver": View()}
 
     def view_of(w: clingo.Symbol) -> View:
@@ -348,4 +351,4 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
         if key is not None:
             entry[key] = text(answer) if entry[key] is None else f"{entry[key]}|{text(answer)}"
     return Assessment(frame, t, views["world"], views["driver"], awareness,
-                      sagat=[probes[q] for q in sorted(probes)])
+                      sagat=[probes[q] for q in sorted(probes)] if sagat else None)

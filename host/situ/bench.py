@@ -35,13 +35,13 @@ LANE_Y = {-1: -1.6, -2: -4.8, -3: -8.0}
 
 
 def scene_stream(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0, renew_every: int = 0,
-                 attentive: bool = False):
+                 attentive: bool = False, speeds: tuple[float, float] = (24.0, 27.0), fixate_every: int = 4):
     """A road record, then `frames` frames: N vehicles spread over 3 lanes around the ego car.
 
     With renew_every > 0, one vehicle is replaced by a new one (a new id) every that many frames,
     as on a long drive where traffic comes and goes. The driver glances at one of the 8 nearest
-    vehicles every 0.3 s; an attentive driver fixates every vehicle every 4 frames (staggered), so
-    the driver view is as large as the world."""
+    vehicles every 0.3 s; an attentive driver fixates every vehicle every `fixate_every` frames
+    (staggered), so the driver view is as large as the world. Speeds are drawn from `speeds` (m/s)."""
     rng = random.Random(seed)
     per_lane = max(1, vehicles // 3)
     spacing = 30.0
@@ -50,7 +50,7 @@ def scene_stream(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0, 
         lane = LANES[k % 3]
         slot = k // 3
         x0 = 500.0 + (slot - per_lane / 2) * spacing + rng.uniform(-5, 5)
-        traffic.append({"id": f"v{k}", "lane": lane, "x0": x0, "speed": rng.uniform(24.0, 27.0),
+        traffic.append({"id": f"v{k}", "lane": lane, "x0": x0, "speed": rng.uniform(*speeds),
                         "type": "truck" if rng.random() < 0.15 else "car"})
     yield {"road": {"lanes": list(LANES), "lane_ends": [{"lane": -3, "x": 5000.0}]}}
     look = None
@@ -69,7 +69,7 @@ def scene_stream(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0, 
             look = rng.choice(near)["id"] if near else None
         vs = []
         for k, v in enumerate(traffic):
-            seen = (f + k) % 4 == 0 if attentive else v["id"] == look
+            seen = (f + k) % fixate_every == 0 if attentive else v["id"] == look
             length, width = (12.0, 2.5) if v["type"] == "truck" else (4.5, 1.8)
             vs.append({"ID": v["id"], "type": v["type"],
                        "position": [round(v["x0"] + v["speed"] * t, 3), LANE_Y[v["lane"]], 0.0],
@@ -89,6 +89,17 @@ def scene_stream(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0, 
             "vehicles": vs,
             "audio_signal": 10 <= f < 40,
         }
+
+
+# Issue 24's attentive scenes: 3 lanes, vehicles at 25-35 m/s, every vehicle fixated every 7th frame.
+ATTENTIVE_SPEEDS = (25.0, 35.0)
+ATTENTIVE_EVERY = 7
+
+
+def attentive_records(vehicles: int, frames: int = 300, seed: int = 1) -> list[dict]:
+    """The attentive scene of issue 24's targets (`situ bench --e2e`): a road line, then `frames` frames."""
+    return list(scene_stream(vehicles, frames, seed, attentive=True, speeds=ATTENTIVE_SPEEDS,
+                             fixate_every=ATTENTIVE_EVERY))
 
 
 def scene_records(vehicles: int, frames: int, seed: int = 1, rate: float = 20.0,

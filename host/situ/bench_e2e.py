@@ -36,6 +36,27 @@ class E2EError(Exception):
     """`situ run` failed on a bench recording (its stderr in the message)."""
 
 
+def without_sagat(line: str) -> str:
+    """An assessment line as a run without --sagat writes it: the line of an older run (which always
+    had the `sagat` list) with that key left out, the rest byte for byte."""
+    d = json.loads(line)
+    if "sagat" not in d:
+        return line.rstrip("\n")
+    d.pop("sagat")
+    return json.dumps(d, ensure_ascii=False, separators=(",", ":"), allow_nan=False)
+
+
+def same_but_sagat(ours: str | Path, theirs: str | Path) -> tuple[int, int | None]:
+    """Compare two assessment files line by line, apart from `sagat`: (lines, the first line that
+    differs or None)."""
+    with open(ours, encoding="utf-8") as a, open(theirs, encoding="utf-8") as b:
+        n = 0
+        for n, (x, y) in enumerate(itertools.zip_longest(a, b), start=1):
+            if x is None or y is None or without_sagat(x) != without_sagat(y):
+                return n, n
+    return n, None
+
+
 def sumo_records(frames: int) -> list[dict]:
     """The bundled SUMO scenario: its road line and its first `frames` frames (all if it has fewer)."""
     with SUMO_SCENARIO.open(encoding="utf-8") as f:

@@ -22,6 +22,9 @@ class Config:
     budget_ms: float | None = None
     # The language of the divergences' messages (kb/messages/<language>.ini); None: no messages.
     language: str | None = "en"
+    # SAGAT answers (kb/tasks/sagat.lp, the assessment's `sagat`): ground and output only when asked
+    # (--sagat, the frames `situ sagat plan/score/fit` freeze).
+    sagat: bool = False
 
     def __post_init__(self):
         for name, value in self.consts.items():

@@ -40,6 +40,11 @@ HOST_SHOW = [("at", 7), ("rel_long", 4), ("rel_lane", 4), ("rel_order", 4), ("ga
              ("sense", 2), ("memory", 3), ("because", 4), ("detail", 6), ("sagat", 5), ("value_unit", 3)]
 _SHOWS = (ast.ASTType.ShowSignature, ast.ASTType.ShowTerm)
 
+# Rule files of the KB that the host grounds only when a consumer asks for their output (main.lp
+# includes them all, so `python -m clingodl kb/main.lp facts.lp` answers everything): the file,
+# relative to the KB directory, and the HOST_SHOW predicates only it derives.
+ON_REQUEST = {"sagat": ("tasks/sagat.lp", {("sagat", 5)})}
+
 
 class _NameAnonymous(ast.Transformer):
     """Gives each anonymous variable `_` of a literal its own name (_Anon0, _Anon1, ...)."""
@@ -102,6 +107,40 @@ def rewritten_statements(path: str | None = None, host_show: bool = False,
             shows.append(f"#show ({name},{','.join(args[:-1])}) : {name}({','.join(args)}).")
         ast.parse_string("\n".join(shows), out.append)
     return tuple(out)
+
+
+def host_statements(sagat: bool = False, path: str | None = None) -> tuple[ast.AST, ...]:
+    """The statements the host grounds for a frame: the KB with the host's #show, less the rule
+    files of ON_REQUEST that were not asked for (sagat: kb/tasks/sagat.lp and its shown atoms)."""
+    return _host_statements(sagat, path)
+
+
+@lru_cache(maxsize=8)
+def _host_statements(sagat: bool, path: str | None) -> tuple[ast.AST, ...]:
+    statements = rewritten_statements(path, host_show=True)
+    asked = {"sagat": sagat}
+    left_out: set[str] = set()
+    hidden: set[tuple[str, int]] = set()
+    base = Path(path).parent if path else kb_dir()
+    for name, (file, shown) in ON_REQUEST.items():
+        if not asked[name]:
+            left_out.add(str((base / file).resolve()))
+            hidden |= shown
+    if not left_out:
+        return statements
+
+    def keep(statement: ast.AST) -> bool:
+        where = statement.location.begin.filename
+        if where not in ("<string>", "<unknown>") and str(Path(where).resolve()) in left_out:
+            return statement.ast_type == ast.ASTType.Program     # a file's #program base. is harmless
+        if statement.ast_type == ast.ASTType.ShowTerm and hidden:
+            return not any((lit.atom.symbol.name, len(lit.atom.symbol.arguments)) in hidden
+                           for lit in statement.body if lit.ast_type == ast.ASTType.Literal
+                           and lit.atom.ast_type == ast.ASTType.SymbolicAtom
+                           and lit.atom.symbol.ast_type == ast.ASTType.Function)
+        return True
+
+    return tuple(s for s in statements if keep(s))
 
 
 def rewritten_program(path: str | None = None, host_show: bool = False, name_anonymous: bool = True) -> str:

@@ -48,7 +48,7 @@ class Assessor:
         self.on_unknown = on_unknown      # keys the format does not name, once per field (situ.frame)
         self.unknown_fields: set[str] = set()
         check_consts(self.config.consts)
-        self.reasoner = Reasoner(self.config.clingo_args(), statistics=statistics)
+        self.reasoner = Reasoner(self.config.clingo_args(), statistics=statistics, sagat=self.config.sagat)
         self.perception = Perception(self.config.gaze_accuracy_deg)
         self.messages = Messages(self.config.language) if self.config.language else None
         self.memory = Memory(self.config.process_noise, self.config.measurement_noise)
@@ -118,7 +118,8 @@ class Assessor:
         dimensions[frame.ego.id] = (frame.ego.dimension[0], frame.ego.dimension[1])
         for row in pending.remembered:
             dimensions.setdefault(row.id, (row.length, row.width))
-        assessment = drain(model, frame.index, frame.t, frame.ego.id, dimensions, self.messages)
+        assessment = drain(model, frame.index, frame.t, frame.ego.id, dimensions, self.messages,
+                           sagat=self.config.sagat)
         free = model.release()
         t1 = time.perf_counter()
         tm = model.timings
@@ -260,7 +261,8 @@ class Assessor:
         self.previous_t = frame.t
         if self.last is None:
             from .assessment import Awareness, View
-            stale = Assessment(frame.index, frame.t, View(), View(), Awareness(), stale=True, late=True)
+            stale = Assessment(frame.index, frame.t, View(), View(), Awareness(), stale=True, late=True,
+                               sagat=[] if self.config.sagat else None)
         else:
             stale = replace(self.last, frame=frame.index, t=frame.t, stale=True, late=True)
         return stale

@@ -2,7 +2,10 @@
 
 Each frame gets a fresh clingo.Control (about 0.1 ms): the KB's statements
 (parsed once per process, see kb.py) are added, the frame's facts go in through the
-backend as symbols, the program is grounded and solved once. A pipelined host
+backend as symbols, the program is grounded and solved once. The KB is split along
+the carried state (stages.py): a carry-only solve (carry_only=True) grounds the
+carry stage alone, what the next frame needs; a frame's output stage may be given
+as the statements that can fire (Staged.firing, decided from a carry stage's atoms). A pipelined host
 (Assessor.stream) loads the next frame's Control and frees the last one on another
 thread while a frame grounds (`load`, `Model.release`). The domain
 heuristic makes the first model hold every possible lane change (each has its
@@ -21,7 +24,8 @@ from clingodl import ClingoDLTheory
 
 from clingo import ast
 
-from .kb import HOST_SHOW, rewritten_statements
+from .kb import HOST_SHOW, host_statements
+from .stages import Staged
 
 BASE_ARGS = ["--heuristic=Domain", "--opt-mode=ignore", "--warn=none", "--models=1"]
 
@@ -42,6 +46,7 @@ class Model:
     timings: dict[str, float] = field(default_factory=dict)   # seconds per stage
     sizes: dict[str, int] = field(default_factory=dict)       # ground program size
     program: tuple | None = field(default=None, repr=False)   # the Control, kept by solve(keep=True)
+    firing: list[int] | None = None   # a carry-only solve's output statements that can fire
 
     def get(self, name: str) -> list[list[clingo.Symbol]]:
         return self.atoms.get(name, [])
@@ -56,37 +61,50 @@ class Model:
 class Loaded:
     """A fresh Control with the KB's statements added (Reasoner.load), ready for a frame's facts."""
 
-    def __init__(self, args: Sequence[str], statements: Sequence[ast.AST]):
+    def __init__(self, args: Sequence[str], staged: Staged, carry_only: bool = False,
+                 output: Sequence[int] | None = None):
         t0 = time.perf_counter()
         self.theory = ClingoDLTheory()
         self.control = clingo.Control(args)
         self.theory.register(self.control)
+        self.carry_only = carry_only
         with ast.ProgramBuilder(self.control) as builder:
             add = builder.add
-            for statement in statements:
+            for statement in staged.carry:
                 add(statement)
+            if not carry_only:
+                statements = staged.output
+                for i in (range(len(statements)) if output is None else output):
+                    add(statements[i])
         self.seconds = time.perf_counter() - t0
 
 
 class Reasoner:
     def __init__(self, clingo_args: Sequence[str] = (), statements: Sequence[ast.AST] | None = None,
-                 statistics: bool = False):
+                 statistics: bool = False, sagat: bool = False):
         self.args = BASE_ARGS + list(clingo_args)
-        self.statements = statements if statements is not None else rewritten_statements(host_show=True)
+        self.statements = statements if statements is not None else host_statements(sagat)
+        self.staged = Staged(self.statements)
         self.statistics = statistics
 
-    def load(self) -> Loaded:
+    def load(self, carry_only: bool = False, output: Sequence[int] | None = None) -> Loaded:
         """A Control with the KB, for one frame (solve(loaded=...)); thread-safe, so it can be
-        made ahead, while another frame grounds."""
-        return Loaded(self.args, self.statements)
+        made ahead, while another frame grounds. carry_only: the carry stage alone; output: the
+        output stage's statements to ground (indices of Staged.output; None: all)."""
+        return Loaded(self.args, self.staged, carry_only, output)
 
     def solve(self, facts: Sequence[clingo.Symbol], budget_s: float | None = None,
-              loaded: Loaded | None = None, keep: bool = False) -> Model:
+              loaded: Loaded | None = None, keep: bool = False, carry_only: bool = False,
+              want_firing: bool = False) -> Model:
         """Ground and solve one frame's facts, in `loaded` (else a Control loaded now). With keep,
-        the model holds the Control until Model.release() (to free it on another thread)."""
+        the model holds the Control until Model.release() (to free it on another thread).
+        carry_only: the carry stage alone (its model holds what the next frame needs); with
+        want_firing, the model's `firing` lists the output statements that can fire then."""
         t0 = time.perf_counter()
         if loaded is None:        # loaded now: its time counts against the budget
-            loaded = self.load()
+            loaded = self.load(carry_only)
+        elif loaded.carry_only and not carry_only:
+            raise ValueError("a carry-only Control cannot ground the output stage")
         load_s = loaded.seconds
         theory, ctl = loaded.theory, loaded.control
         del loaded
@@ -97,6 +115,8 @@ class Reasoner:
                 add_rule([add_atom(symbol)])
         t1 = time.perf_counter()
         ctl.ground([("base", [])])
+        if carry_only and want_firing:
+            firing = self.staged.firing(ctl)
         theory.prepare(ctl)
         t2 = time.perf_counter()
 
@@ -129,6 +149,8 @@ class Reasoner:
         if not result.satisfiable or not found:
             raise RuntimeError("the knowledge base has no answer set for this frame (an inconsistent rule?)")
         model = found[-1]
+        if carry_only and want_firing:
+            model.firing = firing
         # "extract": copying the model's symbols out (inside the solve call, but host work)
         # "load": a fresh Control with the KB's statements (gringo's non-ground program);
         # "facts": the frame's facts through the backend

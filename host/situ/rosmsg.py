@@ -793,7 +793,9 @@ def msg_to_assessment(msg) -> dict:
             "relevant": [str(e) for e in aw.relevant],
             "vehicle_status": {str(s.id): str(s.status) for s in aw.vehicle_status},
         },
-        "sagat": [
+    }
+    if len(msg.sagat):      # SAGAT answers only when asked for (situ run --sagat)
+        out["sagat"] = [
             {
                 "query": str(q.query),
                 "level": int(q.level),
@@ -801,8 +803,7 @@ def msg_to_assessment(msg) -> dict:
                 "predicted": _none_if_empty(str(q.predicted)),
             }
             for q in msg.sagat
-        ],
-    }
+        ]
     if msg.stale or msg.late:
         out["stale"] = bool(msg.stale)
         out["late"] = bool(msg.late)

@@ -183,7 +183,7 @@ def freeze_drive(path: str, name: str, consts: dict[str, int] | None = None,
     frames = 0
     error = None
     try:
-        config = Config(consts=dict(consts or {}), language=None)
+        config = Config(consts=dict(consts or {}), language=None, sagat=True)
         with _assessor(config, str(path)) as assessor:
             for record in read_records(path):
                 a = assessor.feed(record)

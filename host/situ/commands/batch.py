@@ -40,6 +40,8 @@ def register(subparsers) -> None:
                         "the KB #consts given (repeatable, e.g. --sweep fixation_threshold=50,60,70 "
                         "--sweep retention_ms=4000,8000); the summary gets a row per drive and setting "
                         "(columns setting, c_NAME), the per-frame files go to DIR/drives/<setting>/")
+    p.add_argument("--sagat", action="store_true",
+                   help="also answer the SAGAT queries (kb/tasks/sagat.lp) at every frame of every drive")
     p.set_defaults(func=run)
 
 
@@ -51,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
     from situ.commands.run import kb_problem
 
     try:
-        config = Config(consts=parse_consts(args.const))
+        config = Config(consts=parse_consts(args.const), sagat=args.sagat)
     except ValueError as err:
         print(f"situ batch: {err}", file=sys.stderr)
         return 2

@@ -21,6 +21,8 @@ def register(sub) -> None:
                    help="language of the divergences' messages (kb/messages/LANG.ini: en, de; default en)")
     p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
                    help="override a KB #const, e.g. -c fixation_threshold=70 (repeatable)")
+    p.add_argument("--sagat", action="store_true",
+                   help="also answer the SAGAT queries (kb/tasks/sagat.lp) at every frame: the `sagat` list")
     p.add_argument("--out-bag", help="also write the assessments as a ROS bag (.bag: ROS 1; a directory or .mcap: ROS 2)")
     p.add_argument("--mcap", help="also write a Foxglove MCAP replay (scene boxes and the assessment)")
     from ..sinks.foxglove_live import add_arguments as add_live_arguments
@@ -134,7 +136,8 @@ def run(args) -> int:
     from ..messages import MessageError, Messages
 
     try:
-        config = Config(consts=parse_consts(args.const), budget_ms=args.budget_ms, language=args.lang)
+        config = Config(consts=parse_consts(args.const), budget_ms=args.budget_ms, language=args.lang,
+                        sagat=args.sagat)
     except ValueError as err:
         print(f"situ: {err}", file=sys.stderr)
         return 2

@@ -1,0 +1,274 @@
+"""The KB split along the carried state, and what of it a frame needs grounded (docs/KB.md, DESIGN).
+
+What a frame hands the next (Assessor._carry reads holds_at/4, sense/2 and memory/3 of a model)
+depends on part of the KB only: the rules that derive those predicates and, transitively, every
+predicate their bodies mention. That is the **carry stage**; it is ground and solved for every
+frame, in order. The other rules are the **output stage**: they read the frame's facts and the carry
+stage's atoms, and no later frame reads what they derive, so output stages of different frames are
+independent (they can run ahead, in other processes, or be left out when a frame is late).
+
+The split is computed from the rules themselves (which predicates each derives and reads), so a
+domain expert's new rule lands in the right stage with no host change. In one Control the output
+stage is a second ground call that reads the atoms the first one grounded (multi-shot); each of its
+rules is its own program part, and only the parts whose rules can fire are ground: a rule can fire
+only if every predicate of its positive body has an atom, in the carry stage's ground atoms or in
+the head of an output rule that can fire. Leaving out the others leaves the ground program as it
+is (gringo would ground nothing for them), e.g. no lane-change projection before any lane-change
+task. The KB decides: what fires is what the carry stage derived.
+"""
+
+from __future__ import annotations
+
+from typing import Iterable, Sequence
+
+import clingo
+from clingo import ast
+
+CARRIED = frozenset({("holds_at", 4), ("sense", 2), ("memory", 3)})   # what Assessor._carry reads
+_DIRECTIVES = (ast.ASTType.Program, ast.ASTType.Definition, ast.ASTType.Defined, ast.ASTType.ShowSignature,
+               ast.ASTType.TheoryDefinition, ast.ASTType.Comment, ast.ASTType.External, ast.ASTType.ProjectSignature)
+
+
+def signatures(node) -> set[tuple[str, int]]:
+    """The predicates of every atom under an AST node."""
+    found: set[tuple[str, int]] = set()
+
+    class Visit(ast.Transformer):
+        def visit_SymbolicAtom(self, atom):
+            term = atom.symbol
+            if term.ast_type == ast.ASTType.Function and not term.external:
+                found.add((term.name, len(term.arguments)))
+            elif term.ast_type == ast.ASTType.SymbolicTerm and term.symbol.type == clingo.SymbolType.Function:
+                found.add((term.symbol.name, len(term.symbol.arguments)))
+            return atom
+
+    Visit()(node)
+    return found
+
+
+def head_and_body(statement) -> tuple[set, set]:
+    """The predicates a statement derives, and those it reads (the conditions of a head included)."""
+    if statement.ast_type == ast.ASTType.Rule:
+        head = statement.head
+        if head.ast_type == ast.ASTType.Literal:
+            derives = signatures(head)
+            reads = set()
+        else:                           # a choice, disjunction or theory atom: conditions are read
+            derives, reads = set(), set()
+            for element in getattr(head, "elements", []):
+                literal = getattr(element, "literal", None)
+                if literal is not None:
+                    derives |= signatures(literal)
+                for condition in getattr(element, "condition", []):
+                    reads |= signatures(condition)
+            if head.ast_type == ast.ASTType.TheoryAtom:
+                reads |= signatures(head)
+        for literal in statement.body:
+            reads |= signatures(literal)
+        return derives, reads
+    if statement.ast_type == ast.ASTType.Heuristic:
+        return set(), signatures(statement.atom) | set().union(*(signatures(b) for b in statement.body))
+    if statement.ast_type in (ast.ASTType.ShowTerm, ast.ASTType.Minimize):
+        return set(), set().union(*(signatures(b) for b in statement.body))
+    return set(), set()                 # #const, #defined, #theory, #program, #show p/n: in both stages
+
+
+def positive_body(statement) -> set[tuple[str, int]]:
+    """The predicates of a statement's plain positive body atoms: each must have an atom for the
+    statement to have a ground instance (atoms inside aggregates, conditions and negations need not)."""
+    found: set[tuple[str, int]] = set()
+    for literal in getattr(statement, "body", ()):
+        if (literal.ast_type == ast.ASTType.Literal and literal.sign == ast.Sign.NoSign
+                and literal.atom.ast_type == ast.ASTType.SymbolicAtom):
+            found |= signatures(literal)
+    return found
+
+
+def split(statements: Sequence[ast.AST], carried: Iterable[tuple[str, int]] = CARRIED):
+    """(carry stage, output stage, the predicates the carry stage derives); directives in both."""
+    parts = [head_and_body(s) for s in statements]
+    need, carry = set(carried), set()
+    grown = True
+    while grown:
+        grown = False
+        for i, (derives, reads) in enumerate(parts):
+            if i not in carry and derives & need:
+                carry.add(i)
+                need |= reads
+                grown = True
+    derived = set().union(*(parts[i][0] for i in carry))
+    carry_stage, output_stage = [], []
+    for i, s in enumerate(statements):
+        derives, reads = parts[i]
+        if i in carry:
+            carry_stage.append(s)
+        elif derives:
+            output_stage.append(s)
+        elif not reads:                 # a directive: both
+            carry_stage.append(s)
+            output_stage.append(s)
+        elif reads <= derived and s.ast_type == ast.ASTType.ShowTerm:
+            carry_stage.append(s)
+        else:
+            output_stage.append(s)
+    return carry_stage, output_stage, derived
+
+
+def positive_patterns(statement) -> list[tuple[tuple[str, int], tuple[tuple[int, clingo.Symbol], ...]]]:
+    """Each plain positive body atom of a statement: its predicate and its ground arguments
+    (position, value), e.g. holds_at(W,curr_task(change_lane),true,T) -> ((1, curr_task(change_lane)),
+    (2, true)). A ground instance of the statement needs, for each, an atom with those arguments."""
+    found = []
+    for literal in getattr(statement, "body", ()):
+        if not (literal.ast_type == ast.ASTType.Literal and literal.sign == ast.Sign.NoSign
+                and literal.atom.ast_type == ast.ASTType.SymbolicAtom):
+            continue
+        term = literal.atom.symbol
+        if term.ast_type == ast.ASTType.SymbolicTerm and term.symbol.type == clingo.SymbolType.Function:
+            sym = term.symbol
+            found.append(((sym.name, len(sym.arguments)), tuple(enumerate(sym.arguments))))
+        elif term.ast_type == ast.ASTType.Function and not term.external:
+            ground = []
+            for k, argument in enumerate(term.arguments):
+                value = _ground_value(argument)
+                if value is not None:
+                    ground.append((k, value))
+            found.append(((term.name, len(term.arguments)), tuple(ground)))
+    return found
+
+
+def _ground_value(term) -> clingo.Symbol | None:
+    """The symbol of a ground term of the AST (a constant, a number, f(a,1)), or None."""
+    if term.ast_type == ast.ASTType.SymbolicTerm:
+        return term.symbol
+    if term.ast_type == ast.ASTType.Function and not term.external:
+        args = [_ground_value(a) for a in term.arguments]
+        if all(a is not None for a in args):
+            return clingo.Function(term.name, args)
+    return None
+
+
+def _sccs(graph: dict) -> list[list]:
+    """The strongly connected components of a graph (node -> successors), dependencies first."""
+    index: dict = {}
+    low: dict = {}
+    stack: list = []
+    on: set = set()
+    out: list[list] = []
+    counter = [0]
+
+    def visit(v):                       # iterative Tarjan
+        work = [(v, iter(graph.get(v, ())))]
+        index[v] = low[v] = counter[0]
+        counter[0] += 1
+        stack.append(v)
+        on.add(v)
+        while work:
+            node, successors = work[-1]
+            advanced = False
+            for w in successors:
+                if w not in index:
+                    index[w] = low[w] = counter[0]
+                    counter[0] += 1
+                    stack.append(w)
+                    on.add(w)
+                    work.append((w, iter(graph.get(w, ()))))
+                    advanced = True
+                    break
+                if w in on:
+                    low[node] = min(low[node], index[w])
+            if advanced:
+                continue
+            work.pop()
+            if work:
+                low[work[-1][0]] = min(low[work[-1][0]], low[node])
+            if low[node] == index[node]:
+                component = []
+                while True:
+                    w = stack.pop()
+                    on.discard(w)
+                    component.append(w)
+                    if w == node:
+                        break
+                out.append(component)
+
+    for v in list(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+class Staged:
+    """The host's program in stages: the carry stage (ground first, in `base`), then the output
+    stage in layers (a predicate's layer: one more than the deepest output predicate it depends
+    on), each statement in its own program part, ground layer by layer, only the parts that can
+    fire on the atoms of the layers before (see the module's docstring)."""
+
+    def __init__(self, statements: Sequence[ast.AST]):
+        carry, output, self.carry_derived = split(statements)
+        self.carry = tuple(carry)
+        self.output = tuple(s for s in output if s.ast_type not in _DIRECTIVES)
+        heads_reads = [head_and_body(s) for s in self.output]
+        self.derives = [d for d, _ in heads_reads]
+        self.patterns = [positive_patterns(s) for s in self.output]
+        self.output_derived = set().union(*self.derives) if self.derives else set()
+
+    def add_output(self, add, chosen: Sequence[int] | None = None) -> None:
+        """Add the output stage's statements (all, or the indices `chosen`) to a ProgramBuilder."""
+        for i in (range(len(self.output)) if chosen is None else chosen):
+            add(self.output[i])
+
+    def firing(self, control: clingo.Control) -> list[int]:
+        """The output statements that can fire (indices of self.output), given a Control in which
+        the carry stage (and the facts) are ground: a statement needs, for each of its positive
+        body atoms, an atom with its ground arguments among the carry stage's (complete) atoms, or
+        a predicate that an output statement which can fire derives."""
+        complete = _Atoms(control)
+        carry = self.carry_derived
+        possible: set = set()
+        chosen = [False] * len(self.output)
+        grown = True
+        while grown:
+            grown = False
+            for i, patterns in enumerate(self.patterns):
+                if chosen[i]:
+                    continue
+                if all(sig in possible or ((sig in carry or sig not in self.output_derived)
+                                           and complete.matches(sig, ground))
+                       for sig, ground in patterns):
+                    chosen[i] = True
+                    new = self.derives[i] - possible
+                    if new:
+                        possible |= new
+                        grown = True
+        return [i for i, c in enumerate(chosen) if c]
+
+
+class _Atoms:
+    """What is known of a Control's ground atoms: whether a predicate has an atom with given
+    arguments (the carry stage, the facts and the output calls ground so far)."""
+
+    def __init__(self, control: clingo.Control):
+        self.symbolic = control.symbolic_atoms
+        self.known: dict = {}           # (signature, ground arguments) -> whether an atom matches
+
+    def grounded(self, signatures) -> None:
+        """Those predicates got atoms in the last ground call: forget what was known of them."""
+        if signatures:
+            self.known = {k: v for k, v in self.known.items() if k[0] not in signatures}
+
+    def matches(self, sig, ground) -> bool:
+        key = (sig, ground)
+        found = self.known.get(key)
+        if found is None:
+            found = False
+            for atom in self.symbolic.by_signature(sig[0], sig[1]):
+                if not ground:
+                    found = True
+                    break
+                arguments = atom.symbol.arguments
+                if all(arguments[k] == value for k, value in ground):
+                    found = True
+                    break
+            self.known[key] = found
+        return found
