@@ -25,6 +25,10 @@ class Config:
     # SAGAT answers (kb/tasks/sagat.lp, the assessment's `sagat`): ground and output only when asked
     # (--sagat, the frames `situ sagat plan/score/fit` freeze).
     sagat: bool = False
+    # Offline runs (no budget; Assessor.stream): the output stages of frames ahead are assessed in
+    # this many worker processes while the carry stage runs in order (None: one per core; 0 or 1:
+    # everything in this process). Live runs (a budget, --live) assess each frame in this process.
+    workers: int | None = None
 
     def __post_init__(self):
         for name, value in self.consts.items():

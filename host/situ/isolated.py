@@ -294,6 +294,7 @@ class IsolatedAssessor:
         self._waiting = _NONE              # the next record, read from the source, not sent yet
         self._unreadable: FrameError | None = None   # the source's error, due after those in flight
         self._unanswered = 0               # requests sent (or being sent) to the child, not answered yet
+        self.WINDOW = self._window()
         self._start(None)
 
     def _start(self, state) -> None:
@@ -350,6 +351,18 @@ class IsolatedAssessor:
 
     #: records sent ahead to the child by stream(): it reads frame t+1 while it drains frame t
     WINDOW = 2
+
+    def _window(self) -> int:
+        """Records sent ahead: 2, or, when the child assesses frames ahead in worker processes
+        (an offline stream, ahead.py), more than it holds in flight, so that it never waits for a
+        record while this process waits for its answer."""
+        from .ahead import cores
+        from .pipeline import ahead_window
+
+        if self.config.budget_ms is not None:
+            return 2
+        n = self.config.workers if self.config.workers is not None else cores()
+        return 2 if n <= 1 else ahead_window(n) + 3
 
     def _due(self) -> bool:
         """Whether the child is due to be replaced (frames or memory)."""

@@ -8,7 +8,9 @@ driver's memory (Kalman filters) and the perception's dwell times.
 from __future__ import annotations
 
 import sys
+import threading
 import time
+from collections import deque
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from typing import Iterable, Iterator
@@ -61,6 +63,8 @@ class Assessor:
         self.frames_seen = 0          # frame records fed (numbering of the input)
         self.timings: dict[str, float] = {}
         self.sizes: dict[str, int] = {}
+        self._ahead = None            # the worker processes of an offline stream (ahead.py)
+        self._carrying = None         # live: (thread, result) of a late frame's carry stage still running
 
     # -- records -----------------------------------------------------------
 
@@ -78,8 +82,77 @@ class Assessor:
 
     def step(self, frame: Frame) -> Assessment:
         """Assess one validated frame."""
+        if self.config.budget_ms is not None:
+            return self._live(frame)
+        self._settle()
         pending = self._reason(frame)
         return self._late(frame) if pending is None else self._finish(pending)
+
+    # -- live: a budget per frame ------------------------------------------------
+
+    def _live(self, frame: Frame) -> Assessment:
+        """A frame under the budget (Config.budget_ms): its carry stage runs whatever happens, on a
+        thread (clingo lets go of Python's lock), so the driver model never loses a frame; if it
+        is not done within the budget, the frame comes out stale at once and the next frame waits
+        for it. Then the output stage, in the same Control, with what is left of the budget: late,
+        the frame is stale (the previous assessment)."""
+        self._settle()           # the carry stage of the frame before, still running: in order
+        if self.previous_t is not None and frame.t <= self.previous_t:
+            raise FrameError(self.source, frame.index, "t", f"timestamps must increase: {frame.t} after {self.previous_t}")
+        t0 = time.perf_counter()
+        deadline = t0 + self.config.budget_ms / 1000
+        fixations = self.perception.fixations(frame)
+        self.memory.predict(frame.t)
+        remembered = self.memory.rows()
+        facts = frame_symbols(frame, self.road, frame.index, self.previous_frame, remembered,
+                              fixations, self.carried, self.symbols, self.previous_t)
+        self.facts = facts
+        self.previous_frame, self.previous_t = frame.index, frame.t
+        t1 = time.perf_counter()
+        loaded = self.reasoner.load(carry_only=True)
+        box: dict = {}
+
+        def carry() -> None:
+            try:
+                model = self.reasoner.carry_stage(facts, loaded)
+                self._carry(model, frame)
+                box["model"] = model
+            except BaseException as err:   # noqa: BLE001 - raised again on the caller's thread
+                box["error"] = err
+
+        thread = threading.Thread(target=carry, name="situ-carry", daemon=True)
+        thread.start()
+        thread.join(max(0.0, deadline - time.perf_counter()))
+        if thread.is_alive():              # the frame is late; its carry stage goes on
+            self._carrying = (thread, box)
+            return self._late(frame)
+        if "error" in box:
+            raise box["error"]
+        carried = box["model"]
+        t2 = time.perf_counter()
+        try:
+            model = self.reasoner.output_stage(loaded, carried.firing, deadline - time.perf_counter())
+        except Late:
+            return self._late(frame)
+        t3 = time.perf_counter()
+        assessment = self.drain_model(model, frame, remembered)
+        del loaded
+        t4 = time.perf_counter()
+        tc, to = carried.timings, model.timings
+        self.timings = {"host_before": t1 - t0 + tc["facts"], "load": tc["load"],
+                        "ground": tc["ground"] + to["ground"], "solve": tc["solve"] + to["solve"],
+                        "free": 0.0, "drain": t4 - t3 + tc["extract"] + to["extract"]}
+        self.last = assessment
+        return assessment
+
+    def _settle(self) -> None:
+        """Wait for the carry stage of a late frame that is still running (live)."""
+        if self._carrying is not None:
+            thread, box = self._carrying
+            thread.join()
+            self._carrying = None
+            if "error" in box:
+                raise box["error"]
 
     def _reason(self, frame: Frame, loaded=None, before_ground=None) -> Pending | None:
         """Perception, memory, facts, grounding and solving of one frame, and the state carried to
@@ -110,16 +183,19 @@ class Assessor:
         t3 = time.perf_counter()
         return Pending(frame, model, remembered, host_before=t1 - t0, carry=t3 - t2)
 
+    def drain_model(self, model: Model, frame: Frame, remembered) -> Assessment:
+        """The assessment of a frame from its model (and the memory rows fed to it)."""
+        dimensions = {v.id: (v.dimension[0], v.dimension[1]) for v in frame.vehicles}
+        dimensions[frame.ego.id] = (frame.ego.dimension[0], frame.ego.dimension[1])
+        for row in remembered:
+            dimensions.setdefault(row.id, (row.length, row.width))
+        return drain(model, frame.index, frame.t, frame.ego.id, dimensions, self.messages, sagat=self.config.sagat)
+
     def _finish(self, pending: Pending) -> Assessment:
         """The assessment of a reasoned frame, drained from its model."""
         t0 = time.perf_counter()
         frame, model = pending.frame, pending.model
-        dimensions = {v.id: (v.dimension[0], v.dimension[1]) for v in frame.vehicles}
-        dimensions[frame.ego.id] = (frame.ego.dimension[0], frame.ego.dimension[1])
-        for row in pending.remembered:
-            dimensions.setdefault(row.id, (row.length, row.width))
-        assessment = drain(model, frame.index, frame.t, frame.ego.id, dimensions, self.messages,
-                           sagat=self.config.sagat)
+        assessment = self.drain_model(model, frame, pending.remembered)
         free = model.release()
         t1 = time.perf_counter()
         tm = model.timings
@@ -140,7 +216,18 @@ class Assessor:
 
         A bad record (or a record the source cannot read) raises its FrameError after the
         assessments of the records before it; a new stream() goes on from there (the state is
-        the Assessor's)."""
+        the Assessor's).
+
+        Offline (no budget, Config.workers not 0 or 1, more than one core), the carry stage runs
+        here frame after frame and the output stages ahead in worker processes (ahead.py); the
+        same output."""
+        if self.config.budget_ms is not None:      # live: frame after frame, each under the budget
+            yield from self._stream_live(records)
+            return
+        self._settle()
+        if self._parallel():
+            yield from self._stream_ahead(records)
+            return
         with ThreadPoolExecutor(max_workers=1, thread_name_prefix="situ-drain") as worker:
             loading = worker.submit(self.reasoner.load)
             queued = None        # (record, Pending): reasoned, not drained yet
@@ -195,6 +282,100 @@ class Assessor:
                 if loading is not None:
                     loading.cancel()
 
+    def _stream_live(self, records: Iterable[dict]) -> Iterator[tuple[dict, Assessment | None, str | None]]:
+        """stream() under a budget: each frame assessed (or marked stale) and written before the
+        next is read, so a slow frame never holds back the one before it."""
+        for record in records:
+            frame = self._frame_of(record)
+            if frame is None:
+                yield record, None, None
+                continue
+            assessment = self._live(frame)
+            yield record, assessment, assessment.to_json()
+
+    def _parallel(self) -> bool:
+        from .ahead import cores, may_fork
+        if self.config.budget_ms is not None:
+            return False
+        n = self.config.workers
+        if n is None:
+            n = cores()
+        return n > 1 and may_fork()
+
+    def _stream_ahead(self, records: Iterable[dict]) -> Iterator[tuple[dict, Assessment | None, str | None]]:
+        """stream() with the output stages in worker processes (see ahead.py)."""
+        from .ahead import Ahead, cores
+
+        if self._ahead is None:
+            self._ahead = Ahead(self, self.config.workers or cores())
+        ahead = self._ahead
+        window = ahead_window(ahead.n)    # frames assessed ahead of the one written next
+        waiting: deque = deque()          # (record, job id or None for the road line), in order
+
+        def due(block: bool):
+            """Yield the results due in order: those ready (all of them when `block`)."""
+            while waiting:
+                record, k = waiting[0]
+                if k is not None and not (block or ahead.has_next()):
+                    return
+                yield front()
+
+        def front():
+            record, k = waiting.popleft()
+            if k is None:
+                return record, None, None
+            assessment, text = ahead.next()
+            self.last = assessment
+            return record, assessment, text
+
+        try:
+            for record in records:
+                try:
+                    frame = self._frame_of(record)
+                    if frame is None:
+                        waiting.append((record, None))
+                    else:
+                        waiting.append((record, ahead.submit(self._carry_step(frame))))
+                except FrameError:
+                    yield from due(True)       # the frames before it come out first
+                    raise
+                yield from due(False)
+                while ahead.in_flight >= window:
+                    yield front()
+            yield from due(True)
+        except BaseException:
+            self._ahead = None                 # results in flight are lost with the workers
+            ahead.close()
+            raise
+
+    def _carry_step(self, frame: Frame):
+        """Perception, memory, facts and the carry stage of one frame, here and in order; the job
+        that assesses its output stage (ahead.Job)."""
+        from .ahead import Job
+
+        if self.previous_t is not None and frame.t <= self.previous_t:
+            raise FrameError(self.source, frame.index, "t", f"timestamps must increase: {frame.t} after {self.previous_t}")
+        fixations = self.perception.fixations(frame)
+        self.memory.predict(frame.t)
+        remembered = self.memory.rows()
+        carried = self.carried
+        facts = frame_symbols(frame, self.road, frame.index, self.previous_frame, remembered,
+                              fixations, carried, self.symbols, self.previous_t)
+        self.facts = facts
+        model = self.reasoner.solve(facts, carry_only=True, want_firing=True)
+        job = Job(frame, self.road, self.previous_frame, remembered, fixations, carried, self.previous_t,
+                  model.firing)
+        self._carry(model, frame)
+        self.previous_frame = frame.index
+        self.previous_t = frame.t
+        return job
+
+    def close(self) -> None:
+        """End the worker processes of an offline stream (if any)."""
+        if self._ahead is not None:
+            self._ahead.close()
+            self._ahead = None
+
     def _frame_of(self, record: dict, index: int | None = None) -> Frame | None:
         """The validated frame of a record, or None for the road line (which sets the road).
         `index`: the frame's number (see feed); by default the next one."""
@@ -236,6 +417,7 @@ class Assessor:
 
     def snapshot(self) -> dict:
         """The state carried between frames, as plain data (no clingo symbols)."""
+        self._settle()
         m = self.memory
         return {
             "road": self.road, "carried": [[symbol_tree(x) for x in fluent] for fluent in self.carried],
@@ -266,6 +448,11 @@ class Assessor:
         else:
             stale = replace(self.last, frame=frame.index, t=frame.t, stale=True, late=True)
         return stale
+
+
+def ahead_window(workers: int) -> int:
+    """How many frames an offline stream assesses ahead of the one it writes next."""
+    return 2 * workers + 1
 
 
 def symbol_tree(symbol: clingo.Symbol):

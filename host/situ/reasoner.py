@@ -25,7 +25,7 @@ from clingodl import ClingoDLTheory
 from clingo import ast
 
 from .kb import HOST_SHOW, host_statements
-from .stages import Staged
+from .stages import PROBE, Staged
 
 BASE_ARGS = ["--heuristic=Domain", "--opt-mode=ignore", "--warn=none", "--models=1"]
 
@@ -35,6 +35,7 @@ class Late(Exception):
 
 
 TAGS = {clingo.Function(name): name for name, _ in HOST_SHOW}
+TAGS[clingo.Function(PROBE)] = PROBE          # a carry-only solve's probes (stages.py)
 
 
 @dataclass
@@ -72,6 +73,9 @@ class Loaded:
             add = builder.add
             for statement in staged.carry:
                 add(statement)
+            if carry_only:
+                for statement in staged.probes:
+                    add(statement)
             if not carry_only:
                 statements = staged.output
                 for i in (range(len(statements)) if output is None else output):
@@ -95,14 +99,15 @@ class Reasoner:
 
     def solve(self, facts: Sequence[clingo.Symbol], budget_s: float | None = None,
               loaded: Loaded | None = None, keep: bool = False, carry_only: bool = False,
-              want_firing: bool = False) -> Model:
+              want_firing: bool = False, output: Sequence[int] | None = None) -> Model:
         """Ground and solve one frame's facts, in `loaded` (else a Control loaded now). With keep,
         the model holds the Control until Model.release() (to free it on another thread).
         carry_only: the carry stage alone (its model holds what the next frame needs); with
-        want_firing, the model's `firing` lists the output statements that can fire then."""
+        want_firing, the model's `firing` lists the output statements that can fire then. output:
+        the output statements to ground (Staged.firing of the frame's carry stage; None: all)."""
         t0 = time.perf_counter()
         if loaded is None:        # loaded now: its time counts against the budget
-            loaded = self.load(carry_only)
+            loaded = self.load(carry_only, output)
         elif loaded.carry_only and not carry_only:
             raise ValueError("a carry-only Control cannot ground the output stage")
         load_s = loaded.seconds
@@ -115,42 +120,13 @@ class Reasoner:
                 add_rule([add_atom(symbol)])
         t1 = time.perf_counter()
         ctl.ground([("base", [])])
-        if carry_only and want_firing:
-            firing = self.staged.firing(ctl)
         theory.prepare(ctl)
         t2 = time.perf_counter()
 
-        found: list[Model] = []
-        extract = [0.0]
-
-        def on_model(m: clingo.Model) -> None:
-            e0 = time.perf_counter()
-            theory.on_model(m)
-            atoms: dict[str, list[list[clingo.Symbol]]] = {}
-            for s in m.symbols(shown=True):
-                args = s.arguments
-                atoms.setdefault(TAGS[args[0]], []).append(args[1:])
-            assignment = dict(theory.assignment(m.thread_id))
-            found.append(Model(atoms, assignment))
-            extract[0] += time.perf_counter() - e0
-
-        if budget_s is None:
-            result = ctl.solve(on_model=on_model)
-        else:
-            remaining = budget_s - (time.perf_counter() - t0)
-            if remaining <= 0:      # grounding alone used up the budget
-                raise Late()
-            with ctl.solve(on_model=on_model, async_=True) as handle:
-                if not handle.wait(max(0.0, remaining)):
-                    handle.cancel()
-                    raise Late()
-                result = handle.get()
+        model, extract = _solve(ctl, theory, None if budget_s is None else budget_s - (time.perf_counter() - t0))
         t3 = time.perf_counter()
-        if not result.satisfiable or not found:
-            raise RuntimeError("the knowledge base has no answer set for this frame (an inconsistent rule?)")
-        model = found[-1]
         if carry_only and want_firing:
-            model.firing = firing
+            model.firing = self.staged.firing({j.number for (j,) in model.get(PROBE)})
         # "extract": copying the model's symbols out (inside the solve call, but host work)
         # "load": a fresh Control with the KB's statements (gringo's non-ground program);
         # "facts": the frame's facts through the backend
@@ -163,5 +139,79 @@ class Reasoner:
         del ctl, theory         # "free": clingo releases the frame's program (unless kept)
         t5 = time.perf_counter()
         model.timings = {"load": load_s, "facts": t1 - t_load, "ground": t2 - t1,
-                         "solve": t3 - t2 - extract[0], "extract": extract[0], "free": t5 - t4}
+                         "solve": t3 - t2 - extract, "extract": extract, "free": t5 - t4}
         return model
+
+    # -- live: the carry stage first, whatever the budget, then the output stage in the same Control
+
+    def carry_stage(self, facts: Sequence[clingo.Symbol], loaded: Loaded) -> Model:
+        """Ground and solve the carry stage of a frame in `loaded` (a carry-only Control, kept for
+        output_stage): the model holds what the next frame needs, and `firing`."""
+        t0 = time.perf_counter()
+        theory, ctl = loaded.theory, loaded.control
+        with ctl.backend() as backend:
+            add_atom, add_rule = backend.add_atom, backend.add_rule
+            for symbol in facts:
+                add_rule([add_atom(symbol)])
+        t1 = time.perf_counter()
+        ctl.ground([("base", [])])
+        theory.prepare(ctl)
+        t2 = time.perf_counter()
+        model, extract = _solve(ctl, theory, None)
+        model.firing = self.staged.firing({j.number for (j,) in model.get(PROBE)})
+        model.timings = {"load": loaded.seconds, "facts": t1 - t0, "ground": t2 - t1,
+                         "solve": time.perf_counter() - t2 - extract, "extract": extract, "free": 0.0}
+        return model
+
+    def output_stage(self, loaded: Loaded, firing: Sequence[int], budget_s: float | None) -> Model:
+        """After carry_stage in the same Control: ground the output statements that can fire (a
+        second ground call, reading the carry stage's atoms) and solve the whole frame within
+        `budget_s` (Late otherwise); the model of the whole KB."""
+        t0 = time.perf_counter()
+        theory, ctl = loaded.theory, loaded.control
+        with ast.ProgramBuilder(ctl) as builder:
+            builder.add(_OUTPUT_PART)
+            self.staged.add_output(builder.add, firing)
+        ctl.ground([(_OUTPUT_PART.name, [])])
+        theory.prepare(ctl)
+        t1 = time.perf_counter()
+        model, extract = _solve(ctl, theory, None if budget_s is None else budget_s - (t1 - t0))
+        model.timings = {"load": 0.0, "facts": 0.0, "ground": t1 - t0,
+                         "solve": time.perf_counter() - t1 - extract, "extract": extract, "free": 0.0}
+        return model
+
+
+_NOWHERE = ast.Location(ast.Position("<situ>", 1, 1), ast.Position("<situ>", 1, 1))
+_OUTPUT_PART = ast.Program(_NOWHERE, "situ_output_stage", [])
+
+
+def _solve(ctl: clingo.Control, theory, budget_s: float | None) -> tuple[Model, float]:
+    """Solve a ground Control: its (last) model, and the seconds spent copying it out. With a
+    budget (seconds, None: none), Late when it is used up."""
+    found: list[Model] = []
+    extract = [0.0]
+
+    def on_model(m: clingo.Model) -> None:
+        e0 = time.perf_counter()
+        theory.on_model(m)
+        atoms: dict[str, list[list[clingo.Symbol]]] = {}
+        for s in m.symbols(shown=True):
+            args = s.arguments
+            atoms.setdefault(TAGS[args[0]], []).append(args[1:])
+        assignment = dict(theory.assignment(m.thread_id))
+        found.append(Model(atoms, assignment))
+        extract[0] += time.perf_counter() - e0
+
+    if budget_s is None:
+        result = ctl.solve(on_model=on_model)
+    else:
+        if budget_s <= 0:       # grounding alone used up the budget
+            raise Late()
+        with ctl.solve(on_model=on_model, async_=True) as handle:
+            if not handle.wait(max(0.0, budget_s)):
+                handle.cancel()
+                raise Late()
+            result = handle.get()
+    if not result.satisfiable or not found:
+        raise RuntimeError("the knowledge base has no answer set for this frame (an inconsistent rule?)")
+    return found[-1], extract[0]

@@ -213,29 +213,49 @@ class Staged:
         self.patterns = [positive_patterns(s) for s in self.output]
         self.output_derived = set().union(*self.derives) if self.derives else set()
 
+        # the probes: one rule per distinct positive body atom of the output stage over a
+        # predicate the carry stage completes (or an input), `situ_fires(J)` when some atom
+        # matches its ground arguments; ground with the carry stage, evaluated by gringo
+        keys: dict = {}
+        self.needs: list[list[tuple]] = []
+        for patterns in self.patterns:
+            needs = []
+            for sig, ground in patterns:
+                if sig in self.output_derived:
+                    needs.append((sig, None))
+                else:
+                    needs.append((sig, keys.setdefault((sig, ground), len(keys))))
+            self.needs.append(needs)
+        text = []
+        for (sig, ground), j in keys.items():
+            values = dict(ground)
+            args = [str(values[k]) if k in values else f"X{k}" for k in range(sig[1])]
+            atom = f"{sig[0]}({','.join(args)})" if sig[1] else sig[0]
+            text.append(f"{PROBE}({j}) :- {atom}.")
+        text.append(f"#show ({PROBE},J) : {PROBE}(J).")
+        probes: list[ast.AST] = []
+        ast.parse_string("\n".join(text), probes.append)
+        self.probes = tuple(p for p in probes if p.ast_type != ast.ASTType.Program)
+
     def add_output(self, add, chosen: Sequence[int] | None = None) -> None:
         """Add the output stage's statements (all, or the indices `chosen`) to a ProgramBuilder."""
         for i in (range(len(self.output)) if chosen is None else chosen):
             add(self.output[i])
 
-    def firing(self, control: clingo.Control) -> list[int]:
-        """The output statements that can fire (indices of self.output), given a Control in which
-        the carry stage (and the facts) are ground: a statement needs, for each of its positive
-        body atoms, an atom with its ground arguments among the carry stage's (complete) atoms, or
-        a predicate that an output statement which can fire derives."""
-        complete = _Atoms(control)
-        carry = self.carry_derived
+    def firing(self, fires) -> list[int]:
+        """The output statements that can fire (indices of self.output), given the probes that
+        fired (`fires`: the J of the carry stage's situ_fires(J)): a statement needs, for each of
+        its positive body atoms, an atom with its ground arguments among the carry stage's
+        (complete) atoms, or a predicate that an output statement which can fire derives."""
         possible: set = set()
         chosen = [False] * len(self.output)
         grown = True
         while grown:
             grown = False
-            for i, patterns in enumerate(self.patterns):
+            for i, needs in enumerate(self.needs):
                 if chosen[i]:
                     continue
-                if all(sig in possible or ((sig in carry or sig not in self.output_derived)
-                                           and complete.matches(sig, ground))
-                       for sig, ground in patterns):
+                if all((j in fires) if j is not None else (sig in possible) for sig, j in needs):
                     chosen[i] = True
                     new = self.derives[i] - possible
                     if new:
@@ -244,31 +264,6 @@ class Staged:
         return [i for i, c in enumerate(chosen) if c]
 
 
-class _Atoms:
-    """What is known of a Control's ground atoms: whether a predicate has an atom with given
-    arguments (the carry stage, the facts and the output calls ground so far)."""
+PROBE = "situ_fires"
 
-    def __init__(self, control: clingo.Control):
-        self.symbolic = control.symbolic_atoms
-        self.known: dict = {}           # (signature, ground arguments) -> whether an atom matches
 
-    def grounded(self, signatures) -> None:
-        """Those predicates got atoms in the last ground call: forget what was known of them."""
-        if signatures:
-            self.known = {k: v for k, v in self.known.items() if k[0] not in signatures}
-
-    def matches(self, sig, ground) -> bool:
-        key = (sig, ground)
-        found = self.known.get(key)
-        if found is None:
-            found = False
-            for atom in self.symbolic.by_signature(sig[0], sig[1]):
-                if not ground:
-                    found = True
-                    break
-                arguments = atom.symbol.arguments
-                if all(arguments[k] == value for k, value in ground):
-                    found = True
-                    break
-            self.known[key] = found
-        return found

@@ -1,0 +1,230 @@
+"""Offline runs on every core: the carry stage in order here, the output stages ahead in workers.
+
+The KB splits along the carried state (stages.py): what a frame hands the next (the fluents, what
+was sensed, the memory) is the carry stage, a fraction of the KB; the rest (the relations,
+divergences, causes, scores: the output stage) depends on the frame and the carried state only.
+So `Assessor.stream` on a recording (no budget) runs, for every frame in order, perception, memory,
+the facts and a carry-only solve in this process, and hands each frame's inputs (the frame, the
+memory rows, the fixations, the fluents carried into it, and the output statements that can fire
+on what its carry stage derived) to worker processes, forked from this one, that hold the loaded
+KB. A worker makes the same facts, grounds the carry stage and the output statements that can fire
+in one Control, solves, drains the assessment and writes its JSON. Results come back in order: the
+same bytes as one process assessing frame after frame.
+
+Workers are forked from a process that runs no other thread (the parallel stream starts no
+thread), so no lock is copied held. Each worker is replaced after JOBS_PER_WORKER frames (clingo
+never frees a symbol: see isolated.py). A worker that fails reports the traceback; one that dies
+is an AssessorDied.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+import queue
+import threading
+import traceback
+from collections import deque
+
+import clingo
+
+from .facts import Symbols, frame_symbols
+
+JOBS_PER_WORKER = 400       # a worker is replaced after this many frames (its symbols go with it)
+
+
+def cores() -> int:
+    """The cores this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
+
+
+def may_fork() -> bool:
+    """Whether this process may start worker processes (a daemonic one may not)."""
+    return not mp.current_process().daemon and "fork" in mp.get_all_start_methods()
+
+
+class Job:
+    """What a worker needs to assess one frame's output (plain data and the frame)."""
+    __slots__ = ("frame", "road", "previous_frame", "remembered", "fixations", "carried", "previous_t",
+                 "firing")
+
+    def __init__(self, frame, road, previous_frame, remembered, fixations, carried, previous_t, firing):
+        self.frame, self.road, self.previous_frame = frame, road, previous_frame
+        self.remembered, self.fixations, self.carried = remembered, fixations, carried
+        self.previous_t, self.firing = previous_t, firing
+
+    def __getstate__(self):
+        # the carried fluents as one term's text, parsed back in one call (symbols do not pickle;
+        # they are the KB's own terms: the text of a clingo symbol parses back to that symbol)
+        carried = "(" + "".join(f"({w},{f},{v})," for w, f, v in self.carried) + ")"
+        return (self.frame, self.road, self.previous_frame, self.remembered, self.fixations,
+                carried, self.previous_t, self.firing)
+
+    def __setstate__(self, state):
+        (self.frame, self.road, self.previous_frame, self.remembered, self.fixations, carried,
+         self.previous_t, self.firing) = state
+        self.carried = [t.arguments for t in clingo.parse_term(carried).arguments]
+
+
+def assess_output(assessor, job: Job, symbols: Symbols):
+    """A frame's assessment and its JSON line, from its job (in a worker)."""
+    frame = job.frame
+    facts = frame_symbols(frame, job.road, frame.index, job.previous_frame, job.remembered, job.fixations,
+                          job.carried, symbols, job.previous_t)
+    model = assessor.reasoner.solve(facts, output=job.firing)
+    assessment = assessor.drain_model(model, frame, job.remembered)
+    return assessment, assessment.to_json()
+
+
+def _work(assessor, jobs, results, parents_ends, parent: int) -> None:
+    """A worker: jobs in, (status, value) out, in order; a thread sends, so the parent's sending a
+    job never waits on this worker's sending a result. It ends when told, or when its parent is
+    gone."""
+    from .isolated import ignore_sigint
+
+    ignore_sigint()
+    for end in parents_ends:
+        end.close()
+    outbox: queue.Queue = queue.Queue()
+
+    def send():
+        while True:
+            item = outbox.get()
+            if item is None:
+                return
+            try:
+                results.send(item)
+            except (OSError, EOFError):
+                return
+
+    sender = threading.Thread(target=send, daemon=True)
+    sender.start()
+    symbols = Symbols()
+    try:
+        while True:
+            try:
+                while not jobs.poll(1.0):
+                    if os.getppid() != parent:
+                        raise EOFError
+                job = jobs.recv()
+            except (EOFError, OSError):
+                break
+            if job is None:
+                break
+            try:
+                outbox.put(("ok", assess_output(assessor, job, symbols)))
+            except Exception:  # noqa: BLE001 - told to the parent, which raises it
+                outbox.put(("error", traceback.format_exc()))
+    finally:
+        outbox.put(None)
+        sender.join()
+        os._exit(0)        # no atexit handlers, no flushing of the parent's inherited buffers
+
+
+class Worker:
+    def __init__(self, assessor):
+        context = mp.get_context("fork")
+        child_jobs, self.jobs = context.Pipe(duplex=False)           # (receiving end, sending end)
+        self.results, child_results = context.Pipe(duplex=False)
+        own = (self.jobs, self.results)
+        self.process = context.Process(target=_work, args=(assessor, child_jobs, child_results, own, os.getpid()),
+                                       daemon=True)
+        self.process.start()
+        child_jobs.close()
+        child_results.close()
+        self.in_flight: deque[int] = deque()
+        self.done = 0
+
+    def stop(self, wait: float = 5.0) -> None:
+        try:
+            self.jobs.send(None)
+        except (OSError, EOFError):
+            pass
+        self.jobs.close()
+        if self.in_flight:          # results nobody will read: end it at once
+            wait = 0.0
+        self.process.join(timeout=wait)
+        if self.process.is_alive():
+            self.process.terminate()
+            self.process.join(timeout=5)
+        self.results.close()
+
+
+class Ahead:
+    """Output stages assessed ahead in `n` forked workers, results in the order of submission."""
+
+    def __init__(self, assessor, n: int):
+        self.assessor = assessor
+        self.n = n
+        self.workers = [Worker(assessor) for _ in range(n)]
+        self.next_id = 0            # the id of the next job submitted
+        self.next_out = 0           # the id of the next result due
+        self.owner: dict[int, int] = {}   # job id -> worker index
+        self.ready: dict[int, tuple] = {}
+
+    @property
+    def in_flight(self) -> int:
+        return self.next_id - self.next_out
+
+    def submit(self, job: Job) -> int:
+        k = self.next_id
+        w = k % self.n
+        worker = self.workers[w]
+        if worker.done >= JOBS_PER_WORKER:     # replace it: its results first
+            while worker.in_flight:
+                self._read(w)
+            worker.stop()
+            worker = self.workers[w] = Worker(self.assessor)
+        try:
+            worker.jobs.send(job)
+        except (OSError, EOFError) as err:
+            self._died(worker, err)
+        worker.in_flight.append(k)
+        worker.done += 1
+        self.owner[k] = w
+        self.next_id += 1
+        return k
+
+    def _read(self, w: int) -> None:
+        worker = self.workers[w]
+        try:
+            status, value = worker.results.recv()
+        except (OSError, EOFError) as err:
+            self._died(worker, err)
+        k = worker.in_flight.popleft()
+        self.ready[k] = (status, value)
+
+    def _died(self, worker, err):
+        from .isolated import AssessorDied
+        worker.process.join(timeout=5)
+        raise AssessorDied(f"an output worker ended unexpectedly (exit code {worker.process.exitcode})") from err
+
+    def has_next(self) -> bool:
+        """Whether the next result is there (without waiting)."""
+        k = self.next_out
+        if k >= self.next_id:
+            return False
+        if k in self.ready:
+            return True
+        worker = self.workers[self.owner[k]]
+        return worker.results.poll()
+
+    def next(self):
+        """The next result in order, (assessment, JSON); waits for it."""
+        k = self.next_out
+        while k not in self.ready:
+            self._read(self.owner[k])
+        status, value = self.ready.pop(k)
+        del self.owner[k]
+        self.next_out += 1
+        if status == "error":
+            raise RuntimeError(f"an output worker failed:\n{value}")
+        return value
+
+    def close(self) -> None:
+        for worker in self.workers:
+            worker.stop(wait=0.0 if worker.in_flight else 5.0)
+        self.workers = []
