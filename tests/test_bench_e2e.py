@@ -108,7 +108,7 @@ def test_a_run_that_hangs_is_stopped_and_named(tmp_path, monkeypatch):
 
 def test_bench_e2e_command(tmp_path):
     out = tmp_path / "e2e.json"
-    run = subprocess.run([sys.executable, "-m", "situ.cli", "bench", "--e2e", "--vehicles", "20", "--frames", "30",
+    run = subprocess.run([sys.executable, "-m", "situ.cli", "bench", "--e2e", "--absolute", "--vehicles", "20", "--frames", "30",
                           "--json", str(out)], capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stderr
     assert re.search(r"^targets: [0-2] of 2 met$", run.stdout, flags=re.M), run.stdout
@@ -128,7 +128,7 @@ def _interrupt_bench(tmp_path, vehicles: str, frames: str, ready) -> tuple[int, 
 
     situ = [sys.executable, "-m", "situ.cli"]
     with open(tmp_path / "err.txt", "wb") as err:
-        proc = subprocess.Popen([*situ, "bench", "--e2e", "--vehicles", vehicles, "--frames", frames],
+        proc = subprocess.Popen([*situ, "bench", "--e2e", "--absolute", "--vehicles", vehicles, "--frames", frames],
                                 stdout=subprocess.DEVNULL, stderr=err, start_new_session=True)
     try:
         deadline = time.monotonic() + 300

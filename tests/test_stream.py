@@ -7,6 +7,7 @@ import threading
 import pytest
 
 from situ import Assessor, FrameError
+from situ.config import Config
 from situ.isolated import AssessorDied, IsolatedAssessor
 from situ.pipeline import assessed_records
 
@@ -32,7 +33,8 @@ def test_stream_gives_the_bytes_of_feed_and_pairs_each_record(handmade_records, 
 
 @pytest.mark.parametrize("recycle_every, max_rss_mb", [(7, None), (10_000, 1.0)])
 def test_isolated_stream_recycles_and_changes_nothing(handmade_records, plain, recycle_every, max_rss_mb):
-    with IsolatedAssessor(recycle_every=recycle_every, max_rss_mb=max_rss_mb) as assessor:
+    serial = Config(workers=1)          # the child assesses each frame itself, two records in flight
+    with IsolatedAssessor(config=serial, recycle_every=recycle_every, max_rss_mb=max_rss_mb) as assessor:
         out = [(record, text) for record, a, text in assessor.stream(handmade_records) if a is not None]
         frames = len(handmade_records) - 1
         # every 7 frames; or, with every child over 1 MB, after the two records in flight when a
@@ -62,7 +64,7 @@ def test_drains_run_on_the_worker_while_the_next_frame_grounds(handmade_records,
 
     monkeypatch.setattr(pipeline, "drain", tracing_drain)
     monkeypatch.setattr(pipeline.Reasoner, "solve", tracing_solve)
-    for _, assessment, _ in Assessor().stream(handmade_records[:12]):
+    for _, assessment, _ in Assessor(config=Config(workers=1)).stream(handmade_records[:12]):
         if assessment is not None:
             events.append(("out", assessment.frame, threading.current_thread().name))
     drains = [(f, thread) for kind, f, thread in events if kind == "drain"]

@@ -228,3 +228,65 @@ class Ahead:
         for worker in self.workers:
             worker.stop(wait=0.0 if worker.in_flight else 5.0)
         self.workers = []
+
+
+class LiveWorkers:
+    """Live (a budget per frame): a frame's output stage goes to an idle worker and is waited for
+    until the frame's deadline; a result that comes later is dropped (the frame came out stale),
+    and the worker takes a new frame once it is done. No idle worker: the frame is late at once."""
+
+    def __init__(self, assessor, n: int):
+        self.assessor = assessor
+        self.workers = [Worker(assessor) for _ in range(n)]
+
+    def _reap(self) -> None:
+        """Read (and drop) the results of frames that came out stale meanwhile."""
+        for worker in self.workers:
+            while worker.in_flight and worker.results.poll():
+                try:
+                    worker.results.recv()
+                except (OSError, EOFError) as err:
+                    _died(worker, err)
+                worker.in_flight.popleft()
+
+    def assess(self, job: Job, deadline: float):
+        """(assessment, JSON) of the job's frame if a worker has it by `deadline` (perf_counter
+        seconds), else None."""
+        import time
+
+        self._reap()
+        idle = [w for w, worker in enumerate(self.workers) if not worker.in_flight]
+        if not idle:
+            return None
+        w = idle[0]
+        worker = self.workers[w]
+        if worker.done >= JOBS_PER_WORKER:
+            worker.stop()
+            worker = self.workers[w] = Worker(self.assessor)
+        try:
+            worker.jobs.send(job)
+        except (OSError, EOFError) as err:
+            _died(worker, err)
+        worker.in_flight.append(0)
+        worker.done += 1
+        if not worker.results.poll(max(0.0, deadline - time.perf_counter())):
+            return None
+        try:
+            status, value = worker.results.recv()
+        except (OSError, EOFError) as err:
+            _died(worker, err)
+        worker.in_flight.popleft()
+        if status == "error":
+            raise RuntimeError(f"an output worker failed:\n{value}")
+        return value
+
+    def close(self) -> None:
+        for worker in self.workers:
+            worker.stop(wait=0.0 if worker.in_flight else 5.0)
+        self.workers = []
+
+
+def _died(worker, err):
+    from .isolated import AssessorDied
+    worker.process.join(timeout=5)
+    raise AssessorDied(f"an output worker ended unexpectedly (exit code {worker.process.exitcode})") from err

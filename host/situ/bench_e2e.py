@@ -13,8 +13,11 @@ on the same frames' facts, which whatever the host does per frame adds to.
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import json
+import os
+import shutil
 import signal
 import statistics
 import subprocess
@@ -69,20 +72,29 @@ def most_vehicles(records: list[dict]) -> int:
     return max(len(r.get("vehicles", [])) for r in records[1:])
 
 
-def time_run(recording: Path) -> dict:
-    """`situ run RECORDING` as a subprocess, each output line timestamped as it arrives."""
+def time_run(recording: Path, args: tuple[str, ...] = (), tree: str | Path | None = None,
+             keep: list | None = None) -> dict:
+    """`situ run RECORDING [ARGS]` as a subprocess, each output line timestamped as it arrives.
+    tree: the checkout whose `situ` runs (its host/ and kb/; default: this one); keep: a list the
+    output lines are appended to."""
+    env = None
+    if tree is not None:
+        env = {k: v for k, v in os.environ.items() if k != "SITU_KB"}
+        env["PYTHONPATH"] = str(Path(tree) / "host")
     with tempfile.TemporaryFile() as errors:   # a file, not a pipe: a full stderr pipe would stall the run
         t0 = time.perf_counter()
         # a buffered pipe's readline returns as soon as a whole line is there: no waiting for a full buffer
-        with subprocess.Popen([sys.executable, "-m", "situ.cli", "run", str(recording)],
-                              stdout=subprocess.PIPE, stderr=errors) as proc:
+        with subprocess.Popen([sys.executable, "-m", "situ.cli", "run", str(recording), *args],
+                              stdout=subprocess.PIPE, stderr=errors, env=env) as proc:
             stamps: list[float] = []
             stalled = threading.Event()
             watchdog = threading.Thread(target=_watch, args=(proc, stamps, t0, stalled), daemon=True)
             watchdog.start()
             try:
-                for _ in proc.stdout:
+                for line in proc.stdout:
                     stamps.append(time.perf_counter())
+                    if keep is not None:
+                        keep.append(line.decode("utf-8"))
             except BaseException:       # Ctrl-C: `situ run` stops too (Popen would leave it running)
                 _interrupt(proc)
                 raise
@@ -221,4 +233,149 @@ def summary(results: list[dict]) -> str:
                      f"{1000 / fixed:.0f} frames/s for any design that grounds the whole KB once per frame")
     lines.append(target.last_line("the targets are for the attentive driver at 20 and 200 vehicles "
                                   "(situ bench --e2e --vehicles 20 200)"))
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------------------
+# Issue 24: the targets as ratios to a baseline commit, measured interleaved in one run.
+
+BASELINE = "c0e0cc0"
+REPO = Path(__file__).resolve().parents[2]
+# what: (op, bound) of the ratio ours / baseline
+RATIO_TARGETS = {
+    "offline_20": (">=", 3.0),       # frames/s of `situ run`, 20 vehicles, process start included
+    "offline_200": (">=", 2.5),      # frames/s, 200 vehicles
+    "live_p99_20": ("<=", 0.5),      # p99 of the time per frame with --budget-ms 33, 20 vehicles
+}
+LIVE_BUDGET_MS = 33.0
+
+
+@contextlib.contextmanager
+def baseline_tree(rev: str = BASELINE, directory: str | Path | None = None):
+    """A checkout of `rev`: `directory` when given (used as it is), else a git worktree of this
+    repository made in a temporary directory and removed afterwards."""
+    if directory is not None:
+        yield Path(directory)
+        return
+    if not (REPO / ".git").exists():
+        raise E2EError(f"{REPO} is not a git checkout: give the baseline as a directory (--baseline-dir)")
+    tmp = Path(tempfile.mkdtemp(prefix="situ-baseline-"))
+    tree = tmp / "tree"
+    made = subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", str(tree), rev],
+                          capture_output=True, text=True)
+    if made.returncode:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise E2EError(f"git worktree add {rev}: {made.stderr.strip()}")
+    try:
+        yield tree
+    finally:
+        subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(tree)], capture_output=True)
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def differing_on_time(budgeted: list[str], unbudgeted: list[str]) -> tuple[int, int]:
+    """(on-time frames of a budgeted run, how many of them differ from the unbudgeted run): a
+    frame whose sensing was dropped before changes the frames after it."""
+    on_time = differ = 0
+    for a, b in zip(budgeted, unbudgeted):
+        if '"stale":true' in a:
+            continue
+        on_time += 1
+        differ += without_sagat(a) != without_sagat(b)
+    return on_time, differ
+
+
+def bench_targets(baseline: str | Path, counts=(20, 200), frames: int = 300, repeat: int = 3, seed: int = 1,
+                  report=None, fixtures: bool = True) -> dict:
+    """Issue 24's targets: `situ run` of this checkout and of `baseline` (a checkout) on the same
+    attentive recordings, interleaved (baseline, ours, baseline, ours, ...), `repeat` rounds;
+    medians. Offline frames/s per vehicle count, the live p99 at 20 vehicles (--budget-ms 33), the
+    on-time frames of the live runs that differ from the unbudgeted ones, and whether every
+    output is byte-identical to the baseline's apart from `sagat` (the recordings, and with
+    `fixtures` the bundled and hand-made drives)."""
+    from .bench import attentive_records
+
+    trees = {"baseline": Path(baseline), "ours": None}
+    runs: dict = {}
+    outputs: dict = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        recordings = {}
+        for n in counts:
+            path = Path(tmp) / f"attentive{n}.jsonl"
+            path.write_text("".join(json.dumps(r) + "\n" for r in attentive_records(n, frames, seed)), encoding="utf-8")
+            recordings[n] = path
+        plan = [(f"offline_{n}", recordings[n], ()) for n in counts]
+        if 20 in counts:
+            plan.append(("live_20", recordings[20], ("--budget-ms", f"{LIVE_BUDGET_MS:g}")))
+        for k in range(repeat):
+            for name, path, args in plan:
+                for who, tree in trees.items():
+                    keep: list[str] = []
+                    row = time_run(path, args, tree=tree if tree is not None else REPO, keep=keep)
+                    runs.setdefault((name, who), []).append(row)
+                    if k == 0:
+                        outputs[(name, who)] = keep
+                    if report:
+                        report(f"round {k + 1}/{repeat} {name} {who}: {row['frames']} frames in {row['wall_s']:.2f} s, "
+                               f"{row['fps_e2e']:.2f} frames/s, p99 {row['p99_ms']:.1f} ms")
+        identical = {}
+        for n in counts:
+            a, b = outputs[(f"offline_{n}", "ours")], outputs[(f"offline_{n}", "baseline")]
+            identical[f"attentive {n} vehicles"] = len(a) == len(b) and all(
+                without_sagat(x) == without_sagat(y) for x, y in zip(a, b))
+        if fixtures:
+            root = Path(__file__).resolve().parents[2] / "fixtures"
+            for name in ("default.jsonl", "handmade_takeover.jsonl"):
+                got = {}
+                for who, tree in trees.items():
+                    keep = []
+                    time_run(root / name, (), tree=tree if tree is not None else REPO, keep=keep)
+                    got[who] = keep
+                identical[name] = len(got["ours"]) == len(got["baseline"]) and all(
+                    without_sagat(x) == without_sagat(y) for x, y in zip(got["ours"], got["baseline"]))
+    result = {"frames": frames, "repeat": repeat, "counts": list(counts), "identical": identical, "medians": {}}
+    for (name, who), rows in runs.items():
+        result["medians"][f"{name}/{who}"] = {key: statistics.median(r[key] for r in rows)
+                                              for key in ("fps_e2e", "wall_s", "p50_ms", "p99_ms")}
+    if 20 in counts:
+        result["live_differ"] = {who: differing_on_time(outputs[("live_20", who)], outputs[("offline_20", who)])
+                                 for who in trees}
+    return result
+
+
+def _met(name: str, value: float) -> bool:
+    op, bound = RATIO_TARGETS[name]
+    return value >= bound if op == ">=" else value <= bound
+
+
+def targets_summary(result: dict, baseline: str = BASELINE) -> str:
+    """The issue-24 targets table: each ratio (ours / the baseline) with "met" or "not met"."""
+    m = result["medians"]
+    lines, verdicts = [], []
+    for n in result["counts"]:
+        name = f"offline_{n}"
+        ours, base = m[f"{name}/ours"]["fps_e2e"], m[f"{name}/baseline"]["fps_e2e"]
+        ratio = ours / base
+        verdicts.append(_met(name, ratio))
+        op, bound = RATIO_TARGETS.get(name, (">=", 0.0))
+        lines.append(f"offline situ run, {n} vehicles: {ours:.2f} against {base:.2f} frames/s = {ratio:.2f}x "
+                     f"{baseline} (target {op} {bound:g}x: {'met' if verdicts[-1] else 'not met'})")
+    if "live_20/ours" in m:
+        ours, base = m["live_20/ours"]["p99_ms"], m["live_20/baseline"]["p99_ms"]
+        ratio = ours / base
+        verdicts.append(_met("live_p99_20", ratio))
+        lines.append(f"live --budget-ms {LIVE_BUDGET_MS:g}, 20 vehicles: per-frame p99 {ours:.1f} against {base:.1f} ms "
+                     f"= {ratio:.2f}x {baseline} (target <= 0.5x: {'met' if verdicts[-1] else 'not met'})")
+        (on_time, differ), (b_on, b_differ) = result["live_differ"]["ours"], result["live_differ"]["baseline"]
+        verdicts.append(differ == 0)
+        lines.append(f"live, any budget: {differ} of {on_time} on-time frames differ from the unbudgeted run "
+                     f"({b_differ} of {b_on} for {baseline}); the carried state is the unbudgeted one "
+                     f"(target: none differ: {'met' if verdicts[-1] else 'not met'})")
+    same = result["identical"]
+    verdicts.append(all(same.values()))
+    lines.append("output byte-identical to " + baseline + " apart from sagat: "
+                 + ", ".join(f"{k} {'yes' if v else 'NO'}" for k, v in same.items())
+                 + f" (target: all: {'met' if verdicts[-1] else 'not met'})")
+    lines.append(f"targets: {sum(verdicts)} of {len(verdicts)} met (medians of {result['repeat']} interleaved runs, "
+                 f"{result['frames']} frames, process start included)")
     return "\n".join(lines)

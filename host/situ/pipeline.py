@@ -65,6 +65,7 @@ class Assessor:
         self.sizes: dict[str, int] = {}
         self._ahead = None            # the worker processes of an offline stream (ahead.py)
         self._carrying = None         # live: (thread, result) of a late frame's carry stage still running
+        self._live_pool = None        # live: the worker processes of the output stages (ahead.py)
 
     # -- records -----------------------------------------------------------
 
@@ -107,6 +108,7 @@ class Assessor:
         facts = frame_symbols(frame, self.road, frame.index, self.previous_frame, remembered,
                               fixations, self.carried, self.symbols, self.previous_t)
         self.facts = facts
+        before = (self.previous_frame, self.carried, self.previous_t)
         self.previous_frame, self.previous_t = frame.index, frame.t
         t1 = time.perf_counter()
         loaded = self.reasoner.load(carry_only=True)
@@ -130,6 +132,18 @@ class Assessor:
             raise box["error"]
         carried = box["model"]
         t2 = time.perf_counter()
+        workers = self._live_workers()
+        if workers is not None:            # the output stage in a worker, waited for until the deadline
+            from .ahead import Job
+            job = Job(frame, self.road, before[0], remembered, fixations, before[1], before[2], carried.firing)
+            done = workers.assess(job, deadline)
+            if done is None:
+                return self._late(frame)
+            assessment, _ = done
+            self.timings = {"host_before": t1 - t0, "load": 0.0, "ground": 0.0, "solve": 0.0, "free": 0.0,
+                            "drain": time.perf_counter() - t2}
+            self.last = assessment
+            return assessment
         try:
             model = self.reasoner.output_stage(loaded, carried.firing, deadline - time.perf_counter())
         except Late:
@@ -144,6 +158,16 @@ class Assessor:
                         "free": 0.0, "drain": t4 - t3 + tc["extract"] + to["extract"]}
         self.last = assessment
         return assessment
+
+    def _live_workers(self):
+        """The worker processes of live output stages (ahead.LiveWorkers), or None: in this process."""
+        from .ahead import LiveWorkers, cores, may_fork
+        if self._live_pool is None:
+            n = self.config.workers if self.config.workers is not None else cores()
+            if n <= 1 or not may_fork():
+                return None
+            self._live_pool = LiveWorkers(self, n)
+        return self._live_pool
 
     def _settle(self) -> None:
         """Wait for the carry stage of a late frame that is still running (live)."""
@@ -375,6 +399,9 @@ class Assessor:
         if self._ahead is not None:
             self._ahead.close()
             self._ahead = None
+        if self._live_pool is not None:
+            self._live_pool.close()
+            self._live_pool = None
 
     def _frame_of(self, record: dict, index: int | None = None) -> Frame | None:
         """The validated frame of a record, or None for the road line (which sets the road).

@@ -24,9 +24,16 @@ def register(sub) -> None:
     instead.add_argument("--soak", type=int, metavar="FRAMES",
                          help="instead: a long run of FRAMES frames (e.g. 100000); prints the RSS at 1,000 frames and after")
     instead.add_argument("--e2e", action="store_true",
-                         help="instead: end to end: `situ run` on attentive-driver recordings (20 and 200 vehicles) "
-                              "and the bundled SUMO scenario; p50/p95/p99 per frame, frames/s, the clingo floor, "
-                              "and the issue-17 targets")
+                         help="instead: end to end: `situ run` of this checkout and of a baseline commit on the same "
+                              "attentive recordings (3 lanes, 25-35 m/s, every vehicle fixated every 7th frame), "
+                              "interleaved; the ratios of issue 24's targets, each with met or not met")
+    p.add_argument("--baseline", default=None, metavar="REV",
+                   help="with --e2e: the commit to compare with (default c0e0cc0; a git worktree of it is made)")
+    p.add_argument("--baseline-dir", metavar="DIR", help="with --e2e: a checkout of the baseline to use as it is")
+    p.add_argument("--repeat", type=int, default=3, metavar="N", help="with --e2e: interleaved rounds (default 3)")
+    p.add_argument("--absolute", action="store_true",
+                   help="with --e2e: instead, this checkout alone: p50/p95/p99 per frame, frames/s, the clingo "
+                        "floor and the issue-17 targets (the attentive scenes and the bundled SUMO scenario)")
     p.set_defaults(func=run)
 
 
@@ -37,6 +44,8 @@ def run(args) -> int:
     check_kb()    # a KB that does not load: clingo's messages (KBError, see cli.main), not a traceback
     vehicles = args.vehicles or ([20, 200] if args.e2e else [20, 50, 100, 200, 400])
     frames = args.frames if args.frames is not None else 300 if args.e2e else 200
+    if args.e2e and not args.absolute:
+        return run_targets(vehicles, frames, args)
     if args.e2e:
         return run_e2e(vehicles, frames, args.seed, args.json)
     if args.soak:
@@ -69,6 +78,28 @@ def run(args) -> int:
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:
             json.dump({"results": results, "summary": text}, f, indent=2)
+    return 0
+
+
+def run_targets(vehicles: list[int], frames: int, args) -> int:
+    from ..bench_e2e import BASELINE, E2EError, baseline_tree, bench_targets, targets_summary
+
+    rev = args.baseline or BASELINE
+    print(f"situ bench --e2e: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+          f"Python {platform.python_version()}; `situ run` of this checkout against "
+          f"{args.baseline_dir or rev}, interleaved, {args.repeat} rounds, {frames} frames per scene", file=sys.stderr)
+    try:
+        with baseline_tree(rev, args.baseline_dir) as tree:
+            result = bench_targets(tree, tuple(vehicles), frames=frames, repeat=args.repeat, seed=args.seed,
+                                   report=lambda line: print(line, file=sys.stderr, flush=True))
+    except E2EError as err:
+        print(f"situ bench: {err}", file=sys.stderr)
+        return 1
+    text = targets_summary(result, args.baseline_dir or rev)
+    print(text)
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump({"result": result, "summary": text}, f, indent=2)
     return 0
 
 
