@@ -8,13 +8,15 @@ stage's atoms, and no later frame reads what they derive, so output stages of di
 independent (they can run ahead, in other processes, or be left out when a frame is late).
 
 The split is computed from the rules themselves (which predicates each derives and reads), so a
-domain expert's new rule lands in the right stage with no host change. In one Control the output
-stage is a second ground call that reads the atoms the first one grounded (multi-shot); each of its
-rules is its own program part, and only the parts whose rules can fire are ground: a rule can fire
-only if every predicate of its positive body has an atom, in the carry stage's ground atoms or in
-the head of an output rule that can fire. Leaving out the others leaves the ground program as it
-is (gringo would ground nothing for them), e.g. no lane-change projection before any lane-change
-task. The KB decides: what fires is what the carry stage derived.
+domain expert's new rule lands in the right stage with no host change.
+
+What a frame needs grounded is decided by what its carry stage derives: for every distinct
+positive body atom of the output stage over a predicate the carry stage completes (or an input),
+the carry stage gets a probe rule `situ_fires(J) :- atom.` (gringo evaluates it). A statement of the
+output stage can fire only if each of its positive body atoms has a probe that fired, or a
+predicate that another statement that can fire derives; the others are left out, which leaves the
+ground program as it is (gringo would ground nothing for them). E.g. before any lane-change task
+(no holds_at(W,curr_task(change_lane),true,T)) the lane-change projection is not ground.
 """
 
 from __future__ import annotations
@@ -71,17 +73,6 @@ def head_and_body(statement) -> tuple[set, set]:
     if statement.ast_type in (ast.ASTType.ShowTerm, ast.ASTType.Minimize):
         return set(), set().union(*(signatures(b) for b in statement.body))
     return set(), set()                 # #const, #defined, #theory, #program, #show p/n: in both stages
-
-
-def positive_body(statement) -> set[tuple[str, int]]:
-    """The predicates of a statement's plain positive body atoms: each must have an atom for the
-    statement to have a ground instance (atoms inside aggregates, conditions and negations need not)."""
-    found: set[tuple[str, int]] = set()
-    for literal in getattr(statement, "body", ()):
-        if (literal.ast_type == ast.ASTType.Literal and literal.sign == ast.Sign.NoSign
-                and literal.atom.ast_type == ast.ASTType.SymbolicAtom):
-            found |= signatures(literal)
-    return found
 
 
 def split(statements: Sequence[ast.AST], carried: Iterable[tuple[str, int]] = CARRIED):
@@ -148,61 +139,9 @@ def _ground_value(term) -> clingo.Symbol | None:
     return None
 
 
-def _sccs(graph: dict) -> list[list]:
-    """The strongly connected components of a graph (node -> successors), dependencies first."""
-    index: dict = {}
-    low: dict = {}
-    stack: list = []
-    on: set = set()
-    out: list[list] = []
-    counter = [0]
-
-    def visit(v):                       # iterative Tarjan
-        work = [(v, iter(graph.get(v, ())))]
-        index[v] = low[v] = counter[0]
-        counter[0] += 1
-        stack.append(v)
-        on.add(v)
-        while work:
-            node, successors = work[-1]
-            advanced = False
-            for w in successors:
-                if w not in index:
-                    index[w] = low[w] = counter[0]
-                    counter[0] += 1
-                    stack.append(w)
-                    on.add(w)
-                    work.append((w, iter(graph.get(w, ()))))
-                    advanced = True
-                    break
-                if w in on:
-                    low[node] = min(low[node], index[w])
-            if advanced:
-                continue
-            work.pop()
-            if work:
-                low[work[-1][0]] = min(low[work[-1][0]], low[node])
-            if low[node] == index[node]:
-                component = []
-                while True:
-                    w = stack.pop()
-                    on.discard(w)
-                    component.append(w)
-                    if w == node:
-                        break
-                out.append(component)
-
-    for v in list(graph):
-        if v not in index:
-            visit(v)
-    return out
-
-
 class Staged:
-    """The host's program in stages: the carry stage (ground first, in `base`), then the output
-    stage in layers (a predicate's layer: one more than the deepest output predicate it depends
-    on), each statement in its own program part, ground layer by layer, only the parts that can
-    fire on the atoms of the layers before (see the module's docstring)."""
+    """The host's program in two stages: the carry stage's statements (with the directives), the
+    output stage's, and the probes that tell which output statements can fire on a frame."""
 
     def __init__(self, statements: Sequence[ast.AST]):
         carry, output, self.carry_derived = split(statements)
