@@ -538,8 +538,7 @@ def assessed_records(records: Iterable[dict], *, source: str = "<input>", config
                     raise
                 (on_skip or _warn)(err)
     finally:
-        if recycle_every:
-            assessor.close()
+        assessor.close()      # the child process, or the worker processes of an offline stream
 
 
 def _warn(err: Exception) -> None:
