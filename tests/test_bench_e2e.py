@@ -164,3 +164,31 @@ def test_an_interrupt_stops_situ_run_too(tmp_path):
     assert left == [], left
     assert status == 130, err
     assert "Traceback" not in err, err
+
+
+def test_the_targets_are_ratios_to_a_baseline_with_met_or_not_met():
+    """Issue 24's table (situ bench --e2e): this checkout against a baseline checkout, here itself,
+    so the outputs are identical and every ratio is about 1."""
+    from situ.bench_e2e import REPO, bench_targets, targets_summary
+
+    result = bench_targets(REPO, counts=(20,), frames=6, repeat=1, fixtures=False)
+    text = targets_summary(result, "itself")
+    lines = text.splitlines()
+    assert lines[0].startswith("offline situ run, 20 vehicles: ") and "x itself (target >= 3x: " in lines[0]
+    assert lines[1].startswith("live --budget-ms 33, 20 vehicles: per-frame p99 ") and "(target <= 0.5x: " in lines[1]
+    assert lines[2].endswith("(target: none differ: met)")          # the same code: the same carried state
+    assert lines[3] == ("output byte-identical to itself apart from sagat: attentive 20 vehicles yes "
+                        "(target: all: met)")
+    verdicts = re.findall(r"\((?:target[^:]*): (met|not met)\)", text)
+    assert len(verdicts) == 4
+    assert lines[4].startswith(f"targets: {verdicts.count('met')} of 4 met")
+
+
+def test_without_sagat_leaves_the_rest_byte_for_byte():
+    from situ.bench_e2e import without_sagat, differing_on_time
+    line = '{"frame":0,"t":0.0,"awareness":{"l1":0.5},"sagat":[{"query":"q","level":1}],"stale":true,"late":true}\n'
+    assert without_sagat(line) == '{"frame":0,"t":0.0,"awareness":{"l1":0.5},"stale":true,"late":true}'
+    assert without_sagat('{"frame":1}\n') == '{"frame":1}'
+    on_time = '{"frame":1,"t":0.1}'
+    assert differing_on_time([line, on_time], [line, '{"frame":1,"t":0.2}']) == (1, 1)
+    assert differing_on_time([line, on_time], ['{}', on_time]) == (1, 0)

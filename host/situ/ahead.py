@@ -26,8 +26,6 @@ import threading
 import traceback
 from collections import deque
 
-import clingo
-
 from .facts import Symbols, frame_symbols
 
 JOBS_PER_WORKER = 400       # a worker is replaced after this many frames (its symbols go with it)
@@ -57,16 +55,39 @@ class Job:
         self.previous_t, self.firing = previous_t, firing
 
     def __getstate__(self):
-        # the carried fluents as one term's text, parsed back in one call (symbols do not pickle;
-        # they are the KB's own terms: the text of a clingo symbol parses back to that symbol)
-        carried = "(" + "".join(f"({w},{f},{v})," for w, f, v in self.carried) + ")"
+        # clingo symbols do not pickle: the carried fluents go as plain trees (pipeline.symbol_tree),
+        # memoised per symbol (the fluents of one frame are mostly those of the frame before)
         return (self.frame, self.road, self.previous_frame, self.remembered, self.fixations,
-                carried, self.previous_t, self.firing)
+                [tuple(_tree(x) for x in fluent) for fluent in self.carried], self.previous_t, self.firing)
 
     def __setstate__(self, state):
         (self.frame, self.road, self.previous_frame, self.remembered, self.fixations, carried,
          self.previous_t, self.firing) = state
-        self.carried = [t.arguments for t in clingo.parse_term(carried).arguments]
+        self.carried = [[_symbol(x) for x in fluent] for fluent in carried]
+
+
+_TREES: dict = {}
+_SYMBOLS: dict = {}
+
+
+def _tree(symbol):
+    tree = _TREES.get(symbol)
+    if tree is None:
+        from .pipeline import symbol_tree
+        if len(_TREES) > 200_000:
+            _TREES.clear()
+        tree = _TREES[symbol] = symbol_tree(symbol)
+    return tree
+
+
+def _symbol(tree):
+    symbol = _SYMBOLS.get(tree)
+    if symbol is None:
+        from .pipeline import symbol_from_tree
+        if len(_SYMBOLS) > 200_000:
+            _SYMBOLS.clear()
+        symbol = _SYMBOLS[tree] = symbol_from_tree(tree)
+    return symbol
 
 
 def assess_output(assessor, job: Job, symbols: Symbols):
