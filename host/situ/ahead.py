@@ -11,8 +11,8 @@ KB. A worker makes the same facts, grounds the carry stage and the output statem
 in one Control, solves, drains the assessment and writes its JSON. Results come back in order: the
 same bytes as one process assessing frame after frame.
 
-Workers are forked from a process that runs no other thread (the parallel stream starts no
-thread), so no lock is copied held. Each worker is replaced after JOBS_PER_WORKER frames (clingo
+Workers are forked (os.fork) from a process that runs no other clingo thread (the parallel stream
+starts none), so no lock of clingo's is copied held; they leave with os._exit. Each worker is replaced after JOBS_PER_WORKER frames (clingo
 never frees a symbol: see isolated.py). A worker that fails reports the traceback; one that dies
 is an AssessorDied.
 """
@@ -39,9 +39,13 @@ def cores() -> int:
         return os.cpu_count() or 1
 
 
+FORK_HERE = False     # set in an IsolatedAssessor's child: a daemonic process of situ's own, no other thread
+
+
 def may_fork() -> bool:
-    """Whether this process may start worker processes (a daemonic one may not)."""
-    return not mp.current_process().daemon and "fork" in mp.get_all_start_methods()
+    """Whether this process may fork worker processes: not in a daemonic process of someone else's
+    pool (a Dask or multiprocessing worker, which runs threads of its own)."""
+    return hasattr(os, "fork") and (FORK_HERE or not mp.current_process().daemon)
 
 
 class Job:
@@ -142,24 +146,39 @@ def _work(assessor, jobs, results, parents_ends, parent: int) -> None:
     finally:
         outbox.put(None)
         sender.join()
-        os._exit(0)        # no atexit handlers, no flushing of the parent's inherited buffers
 
 
 class Worker:
+    """A worker process forked from this one (os.fork: a daemonic process may fork too); it ends
+    when told, when its jobs pipe closes, or when this process is gone."""
+
     def __init__(self, assessor):
-        context = mp.get_context("fork")
-        child_jobs, self.jobs = context.Pipe(duplex=False)           # (receiving end, sending end)
-        self.results, child_results = context.Pipe(duplex=False)
-        own = (self.jobs, self.results)
-        self.process = context.Process(target=_work, args=(assessor, child_jobs, child_results, own, os.getpid()),
-                                       daemon=True)
-        self.process.start()
+        child_jobs, self.jobs = mp.Pipe(duplex=False)            # (receiving end, sending end)
+        self.results, child_results = mp.Pipe(duplex=False)
+        parent = os.getpid()
+        pid = os.fork()
+        if pid == 0:                                             # the worker
+            try:
+                _work(assessor, child_jobs, child_results, (self.jobs, self.results), parent)
+            finally:
+                os._exit(0)
+        self.pid = pid
         child_jobs.close()
         child_results.close()
         self.in_flight: deque[int] = deque()
         self.done = 0
 
+    def exitcode(self):
+        try:
+            pid, status = os.waitpid(self.pid, os.WNOHANG)
+        except ChildProcessError:
+            return None
+        return os.waitstatus_to_exitcode(status) if pid else None
+
     def stop(self, wait: float = 5.0) -> None:
+        import signal
+        import time
+
         try:
             self.jobs.send(None)
         except (OSError, EOFError):
@@ -167,10 +186,22 @@ class Worker:
         self.jobs.close()
         if self.in_flight:          # results nobody will read: end it at once
             wait = 0.0
-        self.process.join(timeout=wait)
-        if self.process.is_alive():
-            self.process.terminate()
-            self.process.join(timeout=5)
+        end = time.monotonic() + wait
+        while True:
+            try:
+                pid, _ = os.waitpid(self.pid, os.WNOHANG)
+            except ChildProcessError:
+                break
+            if pid:
+                break
+            if time.monotonic() >= end:
+                try:
+                    os.kill(self.pid, signal.SIGKILL)
+                    os.waitpid(self.pid, 0)
+                except (ProcessLookupError, ChildProcessError):
+                    pass
+                break
+            time.sleep(0.01)
         self.results.close()
 
 
@@ -219,9 +250,7 @@ class Ahead:
         self.ready[k] = (status, value)
 
     def _died(self, worker, err):
-        from .isolated import AssessorDied
-        worker.process.join(timeout=5)
-        raise AssessorDied(f"an output worker ended unexpectedly (exit code {worker.process.exitcode})") from err
+        _died(worker, err)
 
     def has_next(self) -> bool:
         """Whether the next result is there (without waiting)."""
@@ -309,5 +338,4 @@ class LiveWorkers:
 
 def _died(worker, err):
     from .isolated import AssessorDied
-    worker.process.join(timeout=5)
-    raise AssessorDied(f"an output worker ended unexpectedly (exit code {worker.process.exitcode})") from err
+    raise AssessorDied(f"an output worker ended unexpectedly (exit code {worker.exitcode()})") from err

@@ -185,6 +185,8 @@ def call_in_child(fn, *args):
 
 def _serve(conn, config: Config, source: str, state) -> None:
     ignore_sigint()
+    from . import ahead
+    ahead.FORK_HERE = True          # its own daemonic child: the assessor may fork output workers
     try:
         _serve_requests(conn, config, source, state)
     except (EOFError, OSError):     # the parent went away (closed its end, exited): nothing to say
@@ -242,18 +244,32 @@ def _serve_requests(conn, config: Config, source: str, state) -> None:
 
 def _stream(conn, assessor, first):
     """Assess the records of "next" messages pipelined (Assessor.stream), one answer per record in
-    order; return the first other message, (None, None) when the parent went away."""
+    order; return the first other message, (None, None) when the parent went away. A thread reads
+    the records as they come, so the parent's sending records never waits on this process's
+    sending answers (both directions of the pipe full: a deadlock with big frames)."""
+    import queue
+
     after: list = []
+    inbox: queue.Queue = queue.Queue()
+
+    def reader():
+        while True:
+            try:
+                message = conn.recv()
+            except (EOFError, OSError):
+                inbox.put((None, None))
+                return
+            inbox.put(message)
+            if message[0] != "next":
+                return
+
+    threading.Thread(target=reader, name="situ-records", daemon=True).start()
 
     def records():
         payload = first
         while True:
             yield payload
-            try:
-                kind, payload = conn.recv()
-            except (EOFError, OSError, KeyboardInterrupt):
-                after.append((None, None))
-                return
+            kind, payload = inbox.get()
             if kind != "next":
                 after.append((kind, payload))
                 return
