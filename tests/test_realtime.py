@@ -160,3 +160,22 @@ def test_leaving_out_a_statement_that_fires_is_caught(handmade_records, plain, m
     finally:
         assessor.close()
     assert out != plain[0][:41]
+
+
+def _children(pid: int) -> list[int]:
+    from pathlib import Path
+    found = []
+    for task in Path(f"/proc/{pid}/task").iterdir():
+        found += [int(x) for x in (task / "children").read_text().split()]
+    return found
+
+
+def test_situ_run_s_child_assesses_ahead_in_workers(handmade_records, plain):
+    """situ run's assessor is a daemonic child process (isolated.py); it forks its output workers
+    all the same (multiprocessing would refuse a daemon children)."""
+    with IsolatedAssessor(config=Config(workers=2), recycle_every=1000) as assessor:
+        stream = assessor.stream(handmade_records)
+        out = [text for _, a, text in (next(stream) for _ in range(12)) if a is not None]
+        assert len(_children(assessor._process.pid)) == 2
+        out += [text for _, a, text in stream if a is not None]
+    assert out == plain[0]
