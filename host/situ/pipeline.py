@@ -367,6 +367,8 @@ class Assessor:
                 while ahead.in_flight >= window:
                     yield front()
             yield from due(True)
+        except FrameError:                     # everything before it came out: the workers stay
+            raise
         except BaseException:
             self._ahead = None                 # results in flight are lost with the workers
             ahead.close()
