@@ -482,12 +482,12 @@ def assess_drive(
     try:
         try:
             with _assessor(config, str(path)) as assessor, attempt.open("w", encoding="utf-8") as out:
-                for record in read_records(path):
-                    a = assessor.feed(record)
+                # streamed: offline, the output stages of frames ahead are assessed on every core
+                for record, a, text in assessor.stream(read_records(path)):
                     if a is None:
                         continue
                     d = a.to_dict()
-                    out.write(a.to_json() + "\n")
+                    out.write(text + "\n")
                     digests.append(digest(record, d))
             rows = summarise(digests)
             os.replace(attempt, final)
