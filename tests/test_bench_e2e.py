@@ -179,7 +179,7 @@ def test_the_targets_are_ratios_to_a_baseline_with_met_or_not_met():
     assert lines[2].endswith("(target: none differ: met)")          # the same code: the same carried state
     assert lines[3] == ("output byte-identical to itself apart from sagat: attentive 20 vehicles yes "
                         "(target: all: met)")
-    verdicts = re.findall(r"\((?:target[^:]*): (met|not met)\)", text)
+    verdicts = re.findall(r"\(target[^()]*?: (met|not met)\)", text)
     assert len(verdicts) == 4
     assert lines[4].startswith(f"targets: {verdicts.count('met')} of 4 met")
 
