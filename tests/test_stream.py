@@ -52,9 +52,9 @@ def test_drains_run_on_the_worker_while_the_next_frame_grounds(handmade_records,
     events = []
     drain, solve = pipeline.drain, pipeline.Reasoner.solve
 
-    def tracing_drain(model, frame, *args):
+    def tracing_drain(model, frame, *args, **kwargs):
         events.append(("drain", frame, threading.current_thread().name))
-        return drain(model, frame, *args)
+        return drain(model, frame, *args, **kwargs)
 
     def tracing_solve(self, facts, *args, **kwargs):
         model = solve(self, facts, *args, **kwargs)
