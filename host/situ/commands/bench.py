@@ -95,7 +95,13 @@ def run_targets(vehicles: list[int], frames: int, args) -> int:
     except E2EError as err:
         print(f"situ bench: {err}", file=sys.stderr)
         return 1
-    text = targets_summary(result, args.baseline_dir or rev)
+    label = rev
+    if args.baseline_dir:           # its commit, if it is a git checkout
+        import subprocess
+        head = subprocess.run(["git", "-C", args.baseline_dir, "rev-parse", "--short", "HEAD"],
+                              capture_output=True, text=True)
+        label = head.stdout.strip() if head.returncode == 0 and head.stdout.strip() else args.baseline_dir
+    text = targets_summary(result, label)
     print(text)
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:
