@@ -185,6 +185,8 @@ def call_in_child(fn, *args):
 
 def _serve(conn, config: Config, source: str, state) -> None:
     ignore_sigint()
+    from . import ahead
+    ahead.FORK_HERE = True          # its own daemonic child: the assessor may fork output workers
     try:
         _serve_requests(conn, config, source, state)
     except (EOFError, OSError):     # the parent went away (closed its end, exited): nothing to say
@@ -242,18 +244,32 @@ def _serve_requests(conn, config: Config, source: str, state) -> None:
 
 def _stream(conn, assessor, first):
     """Assess the records of "next" messages pipelined (Assessor.stream), one answer per record in
-    order; return the first other message, (None, None) when the parent went away."""
+    order; return the first other message, (None, None) when the parent went away. A thread reads
+    the records as they come, so the parent's sending records never waits on this process's
+    sending answers (both directions of the pipe full: a deadlock with big frames)."""
+    import queue
+
     after: list = []
+    inbox: queue.Queue = queue.Queue()
+
+    def reader():
+        while True:
+            try:
+                message = conn.recv()
+            except (EOFError, OSError):
+                inbox.put((None, None))
+                return
+            inbox.put(message)
+            if message[0] != "next":
+                return
+
+    threading.Thread(target=reader, name="situ-records", daemon=True).start()
 
     def records():
         payload = first
         while True:
             yield payload
-            try:
-                kind, payload = conn.recv()
-            except (EOFError, OSError, KeyboardInterrupt):
-                after.append((None, None))
-                return
+            kind, payload = inbox.get()
             if kind != "next":
                 after.append((kind, payload))
                 return
@@ -294,6 +310,7 @@ class IsolatedAssessor:
         self._waiting = _NONE              # the next record, read from the source, not sent yet
         self._unreadable: FrameError | None = None   # the source's error, due after those in flight
         self._unanswered = 0               # requests sent (or being sent) to the child, not answered yet
+        self.WINDOW = self._window()
         self._start(None)
 
     def _start(self, state) -> None:
@@ -350,6 +367,18 @@ class IsolatedAssessor:
 
     #: records sent ahead to the child by stream(): it reads frame t+1 while it drains frame t
     WINDOW = 2
+
+    def _window(self) -> int:
+        """Records sent ahead: 2, or, when the child assesses frames ahead in worker processes
+        (an offline stream, ahead.py), more than it holds in flight, so that it never waits for a
+        record while this process waits for its answer."""
+        from .ahead import cores
+        from .pipeline import ahead_window
+
+        if self.config.budget_ms is not None:
+            return 2
+        n = self.config.workers if self.config.workers is not None else cores()
+        return 2 if n <= 1 else ahead_window(n) + 3
 
     def _due(self) -> bool:
         """Whether the child is due to be replaced (frames or memory)."""
