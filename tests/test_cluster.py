@@ -114,11 +114,20 @@ def cluster(study):
 
 
 def _files(out: Path) -> dict[str, bytes]:
-    """summary.csv and every file under drives/ (the per-drive files and the broken drive's partial)."""
+    """summary.csv and every file under drives/ (the per-drive files, the broken drive's partial and
+    each finished drive's result; of a result, what does not depend on the process that ran it:
+    not its pid and elapsed time)."""
+    import json
+
     files = {"summary.csv": (out / "summary.csv").read_bytes()}
     for p in sorted((out / "drives").rglob("*")):
         if p.is_file():
-            files[str(p.relative_to(out))] = p.read_bytes()
+            data = p.read_bytes()
+            if p.name.endswith(".result.json"):
+                result = json.loads(data)
+                assert isinstance(result.pop("pid"), int) and result.pop("elapsed") >= 0
+                data = json.dumps(result, sort_keys=True).encode()
+            files[str(p.relative_to(out))] = data
     return files
 
 

@@ -29,7 +29,7 @@ def dry_run(tmp_path, target: str) -> list[str]:
 def test_make_check_and_make_test_build_the_venv_and_run_pytest_on_two_cores(tmp_path, target, selection):
     lines = dry_run(tmp_path, target)
     venv = tmp_path / "venv"
-    assert any(f"pip install" in line and "-e '.[test,ros,sim,studies]'" in line for line in lines), lines
+    assert any(f"pip install" in line and "-e '.[test,ros,sim,studies,gaze]'" in line for line in lines), lines
     assert lines[-1] == f"{venv}/bin/python -m pytest -q -n 2 --dist loadgroup{selection}"
 
 

@@ -120,6 +120,7 @@ def test_the_new_kind_gets_its_message_and_its_cause(kb_copy, tmp_path, lang):
         kind = {"en": "Car", "de": "Pkw"}[lang] if vehicle["type"] == "car" else None
         words = {"en": f"{kind} {element} {side} is closing in from behind, {cause['closing_speed']:.1f} m/s "
                        f"faster than you",
-                 "de": f"{kind} {element} {side} kommt von hinten näher, {cause['closing_speed']:.1f} m/s "
+                 # German HMIs: km/h (3.6 km/h per m/s), no decimals (de.ini's [format] and |km/h)
+                 "de": f"{kind} {element} {side} kommt von hinten näher, {cause['closing_speed'] * 3.6:.0f} km/h "
                        f"schneller als Sie"}
         assert d["message"] == words[lang]

@@ -314,6 +314,17 @@ def test_a_small_study_shows_each_drive_as_a_point(monkeypatch):
     assert sum(len(c.get_offsets()) for c in figs[1].axes[0].collections) == 3 * 2  # L1 min and mean, a point each
 
 
+def test_a_level_blank_in_every_drive_of_a_small_study_has_no_point(monkeypatch):
+    """L3 is blank in a drive without a lane-change task: with every drive so, its strip has no
+    point (the report failed with "x and y must be the same size")."""
+    rows = [{**batch._empty_row(), "drive": f"d{i}", "path": "x", "status": "ok", "takeover_time": 2.0 + i,
+             "l1_min": 0.2, "l1_mean": 0.5, "l3_min": None, "l3_mean": None, "divergence_kinds": "{}"}
+            for i in range(3)]
+    figs = _figures(monkeypatch)
+    report.plot_distributions(batch.summary_frame(rows))
+    assert sum(len(c.get_offsets()) for c in figs[1].axes[0].collections) == 3 * 2  # L1 min and mean; no L3
+
+
 def test_many_drives_get_a_histogram(monkeypatch):
     rows = [{**batch._empty_row(), "drive": f"d{i}", "path": "x", "status": "ok", "takeover_time": 2.0 + i % 5,
              "divergence_kinds": "{}"} for i in range(report.SMALL_N + 5)]

@@ -369,10 +369,11 @@ def test_answers_matched_at_some_grid_points_only_are_told_apart():
 
 @pytest.fixture(scope="module")
 def batched(study):
-    """The study's drives through `situ batch` (the KB's default constants, SAGAT answers in the
-    assessments as `situ batch` writes them today)."""
+    """The study's drives through `situ batch --sagat` (the KB's default constants, SAGAT answers in
+    the assessments, as a study that means to run SAGAT on its results asks for them)."""
     out = study["root"] / "batch"
-    assert main(["batch", str(study["drives"]), "--out", str(out), "--workers", "2", "--no-progress"]) == 0
+    assert main(["batch", str(study["drives"]), "--out", str(out), "--workers", "2", "--no-progress",
+                 "--sagat"]) == 0
     return out
 
 

@@ -36,8 +36,10 @@ class Config:
     sagat: bool = False
     # Offline runs (no budget; Assessor.stream): the output stages of frames ahead are assessed in
     # this many worker processes while the carry stage runs in order (None: one per core; 0 or 1:
-    # everything in this process). Live runs (a budget, --live) assess each frame in this process.
-    workers: int | None = None
+    # everything in this process, the default: on 2 cores the split costs more CPU than the second
+    # core gives back, benchmarks/RESULTS.md, issue 24). Live runs (a budget, --live) assess each
+    # frame in this process. `situ run --ahead-workers N`.
+    workers: int | None = 1
 
     def __post_init__(self):
         mv = self.max_vehicles

@@ -604,7 +604,9 @@ def _count(part, values) -> str:
 
 def _spread(n: int, width: float = 0.25) -> list[float]:
     """Offsets of n points in a strip (evenly spread, the same every run)."""
-    return [0.0] if n <= 1 else [-width + 2 * width * i / (n - 1) for i in range(n)]
+    if n <= 1:
+        return [0.0] * n       # no point (a level blank in every drive of a group), or one
+    return [-width + 2 * width * i / (n - 1) for i in range(n)]
 
 
 def plot_distributions(summary) -> list[tuple[str, str]]:

@@ -24,6 +24,9 @@ def register(sub) -> None:
     p.add_argument("-c", "--const", action="append", default=[], metavar="NAME=VALUE",
                    help="override a KB #const, e.g. -c fixation_threshold=70 (repeatable)")
     add_gaze_arguments(p)
+    p.add_argument("--ahead-workers", type=_whole, default=1, metavar="N",
+                   help="assess the output stages of frames ahead in N worker processes while the carry stage "
+                        "runs in order (same bytes; default 1: all in one process, benchmarks/RESULTS.md)")
     p.add_argument("--sagat", action="store_true",
                    help="also answer the SAGAT queries (kb/tasks/sagat.lp) at every frame: the `sagat` list")
     p.add_argument("--out-bag", help="also write the assessments as a ROS bag (.bag: ROS 1; a directory or .mcap: ROS 2)")
@@ -216,7 +219,7 @@ def run(args) -> int:
 
     try:
         config = Config(consts=parse_consts(args.const), budget_ms=args.budget_ms, language=args.lang,
-                        max_vehicles=args.max_vehicles, sagat=args.sagat)
+                        max_vehicles=args.max_vehicles, sagat=args.sagat, workers=args.ahead_workers)
         gaze = gaze_options(args)
     except ValueError as err:
         print(f"situ: {err}", file=sys.stderr)
