@@ -159,79 +159,81 @@ def externals(symbols) -> list[ast.AST]:
                          ast.SymbolicTerm(NOWHERE, clingo.Function("false"))) for s in symbols]
 
 
+def program() -> list[ast.AST]:
+    """The host's program (no SAGAT), each directive once (the stages repeat them)."""
+    reasoner = Reasoner()
+    seen, unique = set(), []
+    for s in list(reasoner.staged.carry) + list(reasoner.staged.output):
+        key = str(s)
+        if s.ast_type in _DIRECTIVES and key in seen:
+            continue
+        seen.add(key)
+        unique.append(s)
+    return unique
+
+
+def measure(vehicles: int, frames: list[int], repeat: int, parts=None):
+    """Per frame: (frame, medians by design, externals); SystemExit if the split's shown atoms are not
+    the whole program's."""
+    directives, p, g, p_derived, direct = parts if parts is not None else split(program())
+    facts = frames_facts(vehicles, frames)
+    for frame in frames:
+        fs = facts[frame]
+        boundary = p_derived | {(s.name, len(s.arguments)) for s in fs}
+        whole_shown, every = ground_solve(directives + p + g, fs, keep_atoms=ALL)
+        p_shown, p_atoms = ground_solve(directives + p, fs, keep_atoms=boundary)
+        # G once, over this frame's externals: P's atoms and the facts
+        ext = sorted(set(p_atoms) | set(fs))
+        ctl, theory = control(directives + g, externals(ext))
+        ctl.ground([("base", [])])
+        theory.prepare(ctl)
+
+        def solve_g() -> list[clingo.Symbol]:
+            out: list = []
+            for s in ext:                  # what the host would do each frame: set the inputs
+                ctl.assign_external(s, True)
+            ctl.solve(on_model=lambda m: out.extend(m.symbols(shown=True)))
+            return out
+
+        split_shown = set(p_shown) | set(solve_g())
+        if set(whole_shown) != split_shown:
+            missing = set(whole_shown) - split_shown
+            raise SystemExit(f"{vehicles} vehicles, frame {frame}: the split differs from the whole program "
+                             f"({len(missing)} shown atoms missing, e.g. {sorted(missing)[:3]}; "
+                             f"{len(split_shown - set(whole_shown))} extra)")
+        times: dict[str, list[float]] = {"whole": [], "per-frame": [], "solve G": [], "numeric only": []}
+        for _ in range(repeat):
+            t0 = time.process_time()
+            ground_solve(directives + p + g, fs)
+            t1 = time.process_time()
+            ground_solve(directives + p, fs, keep_atoms=boundary)
+            t2 = time.process_time()
+            solve_g()
+            t3 = time.process_time()
+            ground_solve(directives + direct, every)
+            t4 = time.process_time()
+            for k, dt in (("whole", t1 - t0), ("per-frame", t2 - t1), ("solve G", t3 - t2), ("numeric only", t4 - t3)):
+                times[k].append(dt * 1000)
+        yield frame, {k: statistics.median(v) for k, v in times.items()}, len(ext)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--vehicles", type=int, nargs="+", default=[20, 200])
     parser.add_argument("--at", type=int, nargs="+", default=[4, 60], help="frames (before and after the TOR)")
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
-    reasoner = Reasoner()
-    statements = list(reasoner.staged.carry) + list(reasoner.staged.output)
-    # the carry stage's directives are repeated in the output stage's list: once each
-    seen, unique = set(), []
-    for s in statements:
-        key = str(s)
-        if s.ast_type in _DIRECTIVES and key in seen:
-            continue
-        seen.add(key)
-        unique.append(s)
-    directives, p, g, p_derived, direct = split(unique)
+    parts = split(program())
+    directives, p, g, _, direct = parts
     print(f"clingo {clingo.__version__}; the host's program without SAGAT: {len(p) + len(g)} statements, "
           f"{len(p)} per frame (compute with numbers, or feed one that does; {len(direct)} compute with numbers), "
-          f"{len(g)} ground once; "
-          f"CPU ms per frame, medians of {args.repeat}")
-    rows = []
+          f"{len(g)} ground once; CPU ms per frame, medians of {args.repeat}")
     for n in args.vehicles:
-        facts = frames_facts(n, args.at)
-        for frame in args.at:
-            fs = facts[frame]
-            inputs = {(s.name, len(s.arguments)) for s in fs}
-            boundary = p_derived | inputs
-            whole_shown, every = ground_solve(directives + p + g, fs, keep_atoms=ALL)
-            p_shown, p_atoms = ground_solve(directives + p, fs, keep_atoms=boundary)
-            # G once, over this frame's externals: P's atoms and the facts
-            ext = sorted(set(p_atoms) | set(fs))
-            ctl, theory = control(directives + g, externals(ext))
-            ctl.ground([("base", [])])
-            theory.prepare(ctl)
-            g_shown = []
-
-            def on_model(m):
-                theory.on_model(m)
-                g_shown[:] = m.symbols(shown=True)
-
-            for s in ext:
-                ctl.assign_external(s, True)
-            ctl.solve(on_model=on_model)
-            if set(whole_shown) != set(p_shown) | set(g_shown):
-                missing = set(whole_shown) - set(p_shown) - set(g_shown)
-                extra = set(p_shown) | set(g_shown) - set(whole_shown)
-                raise SystemExit(f"{n} vehicles, frame {frame}: the split differs from the whole program "
-                                 f"({len(missing)} shown atoms missing, e.g. {sorted(missing)[:3]}; "
-                                 f"{len(extra)} extra)")
-            times = {"whole": [], "per-frame": [], "solve G": [], "numeric only": []}
-            for _ in range(args.repeat):
-                t0 = time.process_time()
-                ground_solve(directives + p + g, fs)
-                t1 = time.process_time()
-                ground_solve(directives + p, fs, keep_atoms=boundary)
-                t2 = time.process_time()
-                out = []
-                for s in ext:                  # what the host would do each frame: set the inputs
-                    ctl.assign_external(s, True)
-                ctl.solve(on_model=lambda m: out.extend(m.symbols(shown=True)))
-                t3 = time.process_time()
-                ground_solve(directives + direct, every)
-                t4 = time.process_time()
-                times["numeric only"].append((t4 - t3) * 1000)
-                times["whole"].append((t1 - t0) * 1000)
-                times["per-frame"].append((t2 - t1) * 1000)
-                times["solve G"].append((t3 - t2) * 1000)
-            med = {k: statistics.median(v) for k, v in times.items()}
+        for frame, med, externals_n in measure(n, args.at, args.repeat, parts):
             floor = med["per-frame"] + med["solve G"]
             sandwich = med["numeric only"] + med["solve G"]
             print(f"{n:4d} vehicles, frame {frame:3d}: whole {med['whole']:7.1f}  per-frame {med['per-frame']:7.1f}  "
-                  f"solve G {med['solve G']:6.1f} ({len(ext)} externals)  floor {floor:7.1f} "
+                  f"solve G {med['solve G']:6.1f} ({externals_n} externals)  floor {floor:7.1f} "
                   f"(bound {med['whole'] / floor:4.2f}x)  numeric only {med['numeric only']:6.1f}  "
                   f"sandwich {sandwich:6.1f} (bound {med['whole'] / sandwich:4.2f}x)", flush=True)
     print(f"measured: ground_once_floor.py at {time.strftime('%Y-%m-%d %H:%M')}, "

@@ -1,6 +1,7 @@
 """benchmarks/split_floor.py and idle_rules.py measure designs 3 and 4 of issue 17 (the KB split along
-the carried state; only the rules that can fire grounded); their figures hold only if what they
-ground shows what the whole KB shows, which each checks on every frame. These tests check that those
+the carried state; only the rules that can fire grounded), ground_once_floor.py designs 7 and 8 of
+issue 24 (ground once over externals; only the numeric rules per frame); their figures hold only if
+what they ground shows what the whole KB shows, which each checks on every frame. These tests check that those
 checks hold and can fail. frame_churn.py counts what changes between frames."""
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
 import frame_churn  # noqa: E402
+import ground_once_floor  # noqa: E402
 import idle_rules  # noqa: E402
 import split_floor  # noqa: E402
 
@@ -88,3 +90,36 @@ def test_churn_counts_new_atoms_only():
         assert 0 < new < atoms == sum(by_name.values()) and new == sum(new_by_name.values())
         assert by_name["lane"] > new_by_name["lane"] == 0          # the road stays
         assert new_by_name["rear"] == by_name["rear"] > 0          # the vehicles move
+
+
+def test_the_ground_once_split_shows_what_the_whole_kb_shows():
+    """benchmarks/ground_once_floor.py (issue 24, designs 7 and 8): P per frame and G over externals
+    together show the whole program's atoms (checked inside measure, SystemExit otherwise)."""
+    directives, p, g, derived, direct = ground_once_floor.split(ground_once_floor.program())
+    assert set(map(str, direct)) <= set(map(str, p)) and 0 < len(g) < len(p)
+    assert not any(ground_once_floor.computes_with_numbers(s) for s in g)
+    (frame, medians, externals), = ground_once_floor.measure(20, [12], 1, (directives, p, g, derived, direct))
+    assert frame == 12 and externals > 0 and set(medians) == {"whole", "per-frame", "solve G", "numeric only"}
+
+
+def test_a_broken_ground_once_split_is_caught():
+    """The check can fail: the rules deriving lane_of/4 (read by numeric rules) moved to the ground-once
+    part leave the per-frame part without the atoms it needs."""
+    directives, p, g, derived, direct = ground_once_floor.split(ground_once_floor.program())
+    moved = [s for s in p if ("lane_of", 4) in ground_once_floor.head_and_body(s)[0]]
+    assert moved
+    p = [s for s in p if s not in moved]
+    with pytest.raises(SystemExit, match="the split differs from the whole program"):
+        list(ground_once_floor.measure(20, [12], 1, (directives, p, g + moved, derived, direct)))
+
+
+def test_computes_with_numbers_sees_arithmetic_comparisons_and_sums():
+    def one(text):
+        found = []
+        clingo.ast.parse_string(text, found.append)
+        return found[-1]
+    assert ground_once_floor.computes_with_numbers(one("p(X+1) :- q(X)."))
+    assert ground_once_floor.computes_with_numbers(one("p(X) :- q(X), X < 3."))
+    assert ground_once_floor.computes_with_numbers(one("p(S) :- S = #sum{ X : q(X) }."))
+    assert not ground_once_floor.computes_with_numbers(one("p(N) :- N = #count{ X : q(X) }."))
+    assert not ground_once_floor.computes_with_numbers(one("p(X) :- q(X), not r(X)."))
