@@ -501,3 +501,29 @@ def test_cli_ros_bag_names_the_bad_frame(tmp_path, records, capsys):
     err = capsys.readouterr().err
     assert err.startswith(f"situ ros-bag: bad input: {path}:32: frame 30: not valid JSON"), err
     assert err.count("\n") == 1 and not (tmp_path / "bad.bag").exists()
+
+
+@pytest.mark.parametrize("name, fmt", [KINDS[0], KINDS[2]], ids=[KIND_IDS[0], KIND_IDS[2]])
+def test_gaze_samples_go_into_the_bag_and_back(tmp_path, name, fmt):
+    """`situ ros-bag` puts a recording's gaze sample lines on /situ/gaze (situ_msgs/GazeSample, bad
+    ones as they are): `situ run` of the bag gives the JSON-lines file's assessments and skips the
+    same bad samples (a bag holds its messages in time order, so the sample that goes back in the
+    file is a repeated time in the bag: a problem of gaze_sample.t all the same)."""
+    pytest.importorskip("pymovements")
+    from gaze_recordings import BAD_SAMPLES, gaze_recording, write
+
+    path = write(tmp_path / "gaze.jsonl", gaze_recording())
+    out = tmp_path / name
+    from situ.sources import read_raw_records
+
+    frames = bags.convert_records_to_bag(out, read_raw_records(path), fmt, source=str(path))
+    assert frames == 21
+
+    def run(p):
+        skipped = []
+        got = list(assess_records(read_records(p), source=str(p), skip_bad=True, on_skip=skipped.append))
+        return [a.to_json() for a in got], sorted(err.field for err in skipped)
+
+    jsonl, bag = run(path), run(out)
+    assert bag == jsonl and bag[1] == sorted(field for _, field in BAD_SAMPLES)
+    assert any(json.loads(j)["awareness"]["fixated"] for j in bag[0])

@@ -177,6 +177,65 @@ def test_drive_state_skips_bad_frames_and_restarts():
     assert state.road == {"road": {"lanes": [-1, -2, -3]}}
 
 
+def _gaze_expected(tmp_path):
+    """The gaze recording (tests/gaze_recordings.py) and what `situ run --skip-bad` makes of it."""
+    from gaze_recordings import gaze_recording, write
+
+    records = gaze_recording()
+    path = write(tmp_path / "gaze.jsonl", records)
+    skipped = []
+    expected = list(assess_records(read_records(path), source=str(path), skip_bad=True, on_skip=skipped.append))
+    return records, expected, skipped
+
+
+def test_drive_state_merges_gaze_samples_as_situ_run_does(tmp_path):
+    """Gaze samples given to the drive state as they come (add_gaze) and the scenes after them give
+    the assessments `situ run --skip-bad` gives the recording holding both; each bad sample (a NaN,
+    a time going back) is logged with the problem situ run names it by, and nothing else is lost."""
+    from gaze_recordings import BAD_SAMPLES
+
+    records, expected, skipped = _gaze_expected(tmp_path)
+    assert len(skipped) == len(BAD_SAMPLES) and any(a.awareness.fixated for a in expected)
+    logs = []
+    state = DriveState(Config(), lambda level, text: logs.append((level, text)), gaze_wait=0)
+    try:
+        state.set_road(records[0])
+        got = []
+        for r in records[1:]:
+            if "gaze_sample" in r:
+                state.add_gaze(r)
+            else:
+                got.append(state.assess(r))
+    finally:
+        state.close()
+    assert [a.to_json() for a in got] == [a.to_json() for a in expected]
+    warned = [text for level, text in logs if level == "warn"]
+    assert len(warned) == len(BAD_SAMPLES) == state.gaze_problems
+    for text, err in zip(warned, skipped):   # in the order they came
+        assert f"field '{err.field}'" in text and text.endswith(err.problem)
+    assert sorted(err.field for err in skipped) == sorted(field for _, field in BAD_SAMPLES)
+
+
+def test_samples_past_an_ended_drive_are_dropped():
+    """Time going back starts a new drive and a new gaze stream: the samples buffered past the old
+    drive's last scene are its own and are dropped (counted), not merged into the new drive."""
+    from gaze_recordings import frames, sample_line
+
+    scene = frames(duration=0.3)
+    state = DriveState(Config(), lambda level, text: None, gaze_wait=0)
+    try:
+        state.set_road(ROAD)
+        for f in scene:
+            state.assess(f)
+        state.add_gaze(sample_line(0.35))      # ahead of the last scene (t=0.3): the old drive's
+        state.add_gaze(sample_line(0.01))      # the new drive's
+        state.assess(scene[1])                 # t=0.1 < 0.3: a new drive
+        assert state.drives == 2 and state.gaze_dropped == 1 and state.gaze_problems == 0
+        assert state.gaze_stream.last_sample == 0.01
+    finally:
+        state.close()
+
+
 def test_drive_counter_numbers_every_scene_of_a_drive():
     counter = DriveCounter()
     assert [counter.scene(t) for t in (0.0, 0.1, 0.1, None, 0.3)] == [(0, 0), (0, 1), (0, 2), (0, 3), (0, 4)]
@@ -376,6 +435,7 @@ class Client:
         self.attention: list[str] = []
         self.pub_scene = rospy.Publisher("/situ/scene", classes["situ_msgs/Scene"], queue_size=200)
         self.pub_road = rospy.Publisher("/situ/road", classes["situ_msgs/Road"], queue_size=1, latch=True)
+        self.pub_gaze = rospy.Publisher("/situ/gaze", classes["situ_msgs/GazeSample"], queue_size=2000)
         self.subs = [
             rospy.Subscriber("/situ/assessment_json", String, self._add(self.json, lambda m: m.data)),
             rospy.Subscriber("/situ/assessment", classes["situ_msgs/Assessment"], self._add(self.typed, lambda m: m)),
@@ -409,6 +469,7 @@ class Client:
 
     def connected(self) -> bool:
         return (self.pub_scene.get_num_connections() > 0 and self.pub_road.get_num_connections() > 0
+                and self.pub_gaze.get_num_connections() > 0
                 and all(s.get_num_connections() > 0 for s in self.subs))
 
     def publish_road(self, record: dict) -> None:
@@ -490,6 +551,33 @@ def test_published_assessments_equal_the_pipeline(client, start_node):
     assert [rosmsg.stamp_ns(m.header) for m in client.typed] == stamps
     assert client.attention == [a.awareness.attention_target or "" for a in expected]
     assert node.proc.poll() is None
+
+
+@ros
+def test_gaze_samples_on_their_topic_are_merged_as_situ_run_merges_them(client, start_node, tmp_path):
+    """A tracker's samples on /situ/gaze and the scenes on /situ/scene, published in time order: the
+    node publishes the assessments `situ run --skip-bad` gives the recording holding both, and its
+    log names each bad sample (NaN, time going back) as situ run does; nothing else is lost."""
+    from gaze_recordings import BAD_SAMPLES
+
+    records, expected, skipped = _gaze_expected(tmp_path)
+    node = start_node()
+    frame = 0
+    for r in records[1:]:
+        if "gaze_sample" in r:
+            client.pub_gaze.publish(rosmsg.record_to_gaze_sample(r, client.flavour, 0))
+            continue
+        time.sleep(0.02)   # the samples before the scene go over a connection of their own
+        client.publish(r)
+        frame += 1
+        assert client.wait_for(frame, 60), f"no assessment for frame {frame - 1}:\n{node.output()}"
+    assert client.json == [a.to_json() for a in expected]
+    assert any(json.loads(j)["awareness"]["fixated"] for j in client.json)
+    _stop(node.proc)
+    log = node.output()
+    for err in skipped:
+        assert f"field '{err.field}': {err.problem}" in log, log
+    assert f"{len(BAD_SAMPLES)} gaze data problems skipped" in log, log
 
 
 @ros
@@ -674,7 +762,7 @@ def test_message_md5sums_match_catkin():
     ctx = genmsg.MsgContext.create_default()
     search = {"situ_msgs": [str(rosmsg.msg_dir())], "std_msgs": [str(std)]}
     classes = rosmsg.genpy_classes()
-    for name in ("Scene", "Road", "Assessment"):
+    for name in ("Scene", "Road", "GazeSample", "Assessment"):
         spec = genmsg.msg_loader.load_msg_by_type(ctx, f"situ_msgs/{name}", search)
         genmsg.msg_loader.load_depends(ctx, spec, search)
         md5 = genmsg.gentools.compute_md5(ctx, spec)

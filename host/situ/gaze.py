@@ -280,6 +280,16 @@ class GazeStream:
             self._out.extend(self._handle(record))
         return self._out.popleft()
 
+    def push(self, record: dict, index: int | None = None) -> list[dict]:
+        """Push-style, for a live source (situ.ros_node): what one record gives, as iterating over
+        a recording that holds it next would: nothing for a good sample, a SkippedRecord for a bad
+        one; for a frame a SkippedRecord if the stream stopped, then the frame (a GazeFrame once
+        samples came). ``index``: the frame's number in its drive (a live source drops frames, so
+        the stream's own count would not be it)."""
+        if index is not None and not is_gaze_record(record):
+            self.frames = index
+        return list(self._handle(record))
+
     def _unknown(self, unknown) -> None:
         """A key of a gaze sample the format does not name: ignored, said once per field."""
         if self.on_unknown is not None and unknown.field not in self.unknown_fields:

@@ -5,6 +5,10 @@ Subscribes (topic names are private parameters, defaults below):
 - ``~scene_topic`` (``/situ/scene``, ``situ_msgs/Scene``): one frame of scene data each.
 - ``~road_topic`` (``/situ/road``, ``situ_msgs/Road``): the road; publish it latched. A road that
   differs from the current one starts a new drive.
+- ``~gaze_topic`` (``/situ/gaze``, ``situ_msgs/GazeSample``; ``""``: none): an eye tracker's gaze
+  samples at its own rate, merged with the scenes by time through situ.gaze as `situ run --gaze`
+  merges a file (see DriveState); ``~gaze_wait`` (0.05 s): how long a scene waits for a sample at
+  or past its time once samples came.
 
 Publishes:
 
@@ -60,6 +64,11 @@ ROAD_TOPIC = "/situ/road"
 ASSESSMENT_TOPIC = "/situ/assessment"
 ATTENTION_TOPIC = "/situ/attention_target"
 JSON_TOPIC = "/situ/assessment_json"
+GAZE_TOPIC = "/situ/gaze"
+
+#: The most gaze samples the node holds for scenes still to come (a minute at 250 Hz); beyond it
+#: the oldest are dropped (counted) rather than the node's memory growing without a scene.
+MAX_BUFFERED_SAMPLES = 15000
 
 #: The node's own private parameters and their defaults.
 NODE_PARAMS: dict[str, Any] = {
@@ -68,6 +77,8 @@ NODE_PARAMS: dict[str, Any] = {
     "assessment_topic": ASSESSMENT_TOPIC,
     "attention_topic": ATTENTION_TOPIC,
     "json_topic": JSON_TOPIC,
+    "gaze_topic": GAZE_TOPIC,
+    "gaze_wait": 0.05,
     "wait_for_road": False,
 }
 
@@ -124,6 +135,10 @@ def settings_from_params(
                 raise ValueError(f"~{name} must be true or false, got {value!r}")
             if kind is str and not isinstance(value, str):
                 raise ValueError(f"~{name} must be a string, got {value!r}")
+            if kind is float:
+                if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value < math.inf:
+                    raise ValueError(f"~{name} must be a number of seconds >= 0, got {value!r}")
+                value = float(value)
             node[name] = value
         elif name == "consts":
             if not isinstance(value, Mapping):
@@ -222,6 +237,15 @@ class DriveCounter:
         return self.drive
 
 
+def _sample_time(record: Any) -> float | None:
+    """A gaze sample line's t, when it is a finite number (else None: the stream names the sample)."""
+    g = record.get("gaze_sample") if isinstance(record, dict) else None
+    t = g.get("t") if isinstance(g, dict) else None
+    if isinstance(t, (int, float)) and not isinstance(t, bool) and math.isfinite(t):
+        return float(t)
+    return None
+
+
 class DriveState:
     """The assessing side of the node, without ROS: roads and scene records in, assessments out.
 
@@ -231,12 +255,31 @@ class DriveState:
     assess). ``warm_up()`` starts the next drive's assessor ahead (its child process loads the KB
     while nothing waits for it). ``log(level, text)`` receives the node's messages (levels: debug,
     info, warn, error).
+
+    Gaze samples (``add_gaze``, from any thread, in the order they arrive) wait in a buffer; a scene
+    at time t takes those up to t into the drive's situ.gaze.GazeStream (the one `situ run` merges a
+    gaze file with) before the scene itself, so the scene is assessed with the eye movements since
+    the scene before it. A bad sample (NaN, a confidence outside [0, 1], a time that goes back) is
+    logged, named as situ run names it, counted in ``gaze_problems`` and skipped; nothing else is lost. With samples
+    in the drive, a scene waits up to ``gaze_wait`` seconds for a sample at or past its time (the
+    tracker's samples come over a connection of their own). A new drive starts a new stream; the
+    samples still buffered past the old drive's last scene are the old drive's and are dropped.
     """
 
-    def __init__(self, config: Config, log: Callable[[str, str], None], source: str = "ros"):
+    def __init__(self, config: Config, log: Callable[[str, str], None], source: str = "ros",
+                 gaze_settings=None, gaze_wait: float = 0.05):
         self.config = config
         self.log = log
         self.source = source
+        self.gaze_settings = gaze_settings
+        self.gaze_wait = gaze_wait
+        self.gaze_stream = None           # the drive's situ.gaze.GazeStream
+        self._gaze: list[dict] = []       # gaze sample records not merged yet, in arrival order
+        self._gaze_cond = threading.Condition()
+        self._gaze_newest: float | None = None   # the latest t among the buffered and merged samples
+        self.gaze_samples = 0             # samples received
+        self.gaze_problems = 0            # bad samples (and stops of the stream) skipped
+        self.gaze_dropped = 0             # samples dropped unmerged (a full buffer, an ended drive)
         self.road: dict | None = None
         self.assessor = None
         self.drive: int | None = None   # the DriveCounter number of the current drive
@@ -264,7 +307,78 @@ class DriveState:
         if self._spare is None:
             self._spare = self._assessor(self.drives + 1)
 
-    def _new_drive(self, why: str, drive: int) -> None:
+    def add_gaze(self, record: dict) -> None:
+        """A gaze sample line ({"gaze_sample": {...}}, situ.rosmsg.gaze_sample_to_record), as it
+        arrives: buffered for the scene it belongs to. Thread-safe."""
+        t = _sample_time(record)
+        with self._gaze_cond:
+            self.gaze_samples += 1
+            if len(self._gaze) >= MAX_BUFFERED_SAMPLES:
+                del self._gaze[0]
+                self.gaze_dropped += 1
+                if self.gaze_dropped == 1 or self.gaze_dropped % 1000 == 0:
+                    self.log("warn", f"gaze samples but no scenes: {self.gaze_dropped} dropped (the oldest)")
+            self._gaze.append(record)
+            if t is not None and (self._gaze_newest is None or t > self._gaze_newest):
+                self._gaze_newest = t
+            self._gaze_cond.notify_all()
+
+    def _take_gaze(self, t: float) -> list[dict]:
+        """The buffered samples up to time t (and those with no usable time, for the stream to name),
+        in the order they came; waits up to gaze_wait for a sample at or past t once samples came."""
+        with self._gaze_cond:
+            gap = (self.gaze_settings.max_gap_ms if self.gaze_settings is not None else 1000) / 1000
+            if self.gaze_wait > 0 and self._gaze_newest is not None and t - self._gaze_newest <= gap:
+                # a stream that stopped (situ.gaze names it) holds up no scene
+                self._gaze_cond.wait_for(lambda: self._gaze_newest >= t, self.gaze_wait)
+            take, keep = [], []
+            for record in self._gaze:
+                st = _sample_time(record)
+                (keep if st is not None and st > t else take).append(record)
+            self._gaze = keep
+        return take
+
+    def _drop_stale_gaze(self, last_t: float | None) -> None:
+        """At a new drive: the samples past the old drive's last scene (t > last_t) are its own."""
+        if last_t is None:
+            return
+        with self._gaze_cond:
+            keep = [r for r in self._gaze if not ((st := _sample_time(r)) is not None and st > last_t)]
+            dropped = len(self._gaze) - len(keep)
+            self._gaze = keep
+            self.gaze_dropped += dropped
+            self._gaze_newest = max((st for r in keep if (st := _sample_time(r)) is not None), default=None)
+        if dropped:
+            self.log("info", f"dropped {dropped} gaze samples of the drive that ended (past t={last_t})")
+
+    def _with_gaze(self, record: dict, index: int):
+        """The frame record with the gaze samples up to its time merged in (a GazeFrame once the
+        drive has samples); the bad samples are logged and counted."""
+        t = record.get("t")
+        if not isinstance(t, (int, float)) or isinstance(t, bool) or not math.isfinite(t):
+            return record
+        out = []
+        for sample in self._take_gaze(float(t)):
+            out += self.gaze_stream.push(sample)
+        out += self.gaze_stream.push(record, index)
+        from situ.frame import SkippedRecord
+
+        frame = record
+        for item in out:
+            if isinstance(item, SkippedRecord):
+                self.gaze_problems += 1
+                self.log("warn", f"skipping gaze data: {item.error}")
+            else:
+                frame = item
+        return frame
+
+    def _new_drive(self, why: str, drive: int, t: float | None = None) -> None:
+        from situ.gaze import GazeStream
+
+        if t is not None and self.last_t is not None and t < self.last_t:
+            self._drop_stale_gaze(self.last_t)
+        self.gaze_stream = GazeStream(iter(()), settings=self.gaze_settings, source=f"{self.source} drive {drive}",
+                                      on_unknown=lambda text: self.log("warn", text))
         self.drives += 1
         if self.assessor is not None:    # its child process exits on its own time, not the new drive's
             closing = threading.Thread(target=self.assessor.close, name="situ-drive-end", daemon=True)
@@ -315,13 +429,13 @@ class DriveState:
                 why = f"time went back from {self.last_t} to {t}"
             else:
                 why = "time went back"   # in a scene dropped in between
-            self._new_drive(why, drive)
+            self._new_drive(why, drive, t if isinstance(t, (int, float)) and not isinstance(t, bool) else None)
         elif isinstance(t, (int, float)) and t == self.last_t:
             self.skipped += 1
             self.log("debug", f"skipping a repeated frame at t={t}")
             return None
         try:
-            assessment = self.assessor.feed(record, index=index)
+            assessment = self.assessor.feed(self._with_gaze(record, index), index=index)
         except FrameError as err:
             self.skipped += 1
             self.log("warn", f"skipping a malformed scene: {err}")
@@ -362,7 +476,7 @@ class SituNode:
     sink (situ.sinks.foxglove_live.FoxgloveLiveSink) that also gets each road and assessed scene."""
 
     def __init__(self, base_config: Config | None = None, defaults: Mapping[str, Any] | None = None,
-                 live: Any = None):
+                 live: Any = None, gaze_settings=None):
         import rospy
         from std_msgs.msg import String
 
@@ -374,7 +488,8 @@ class SituNode:
             rospy.logwarn(w)
         classes = rosmsg.genpy_classes()
         self.flavour = rosmsg.GenpyFlavour(classes)
-        self.state = DriveState(self.config, self._log, source=rospy.get_name())
+        self.state = DriveState(self.config, self._log, source=rospy.get_name(), gaze_settings=gaze_settings,
+                                gaze_wait=self.settings["gaze_wait"])
         self.state.warm_up()   # the first drive's assessor loads the KB before any scene comes
         self.slot = LatestSlot()   # ((drive, index), Scene): the newest scene, numbered as it came
         self._arrival_lock = threading.Lock()
@@ -391,9 +506,13 @@ class SituNode:
         self.sub_scene = rospy.Subscriber(
             s["scene_topic"], classes["situ_msgs/Scene"], self._on_scene, queue_size=None, buff_size=1 << 24
         )
+        # gaze samples: every one is kept (queue_size=None), buffered until its scene comes
+        self.sub_gaze = rospy.Subscriber(s["gaze_topic"], classes["situ_msgs/GazeSample"], self._on_gaze,
+                                         queue_size=None) if s["gaze_topic"] else None
         consts = ", ".join(f"{k}={v}" for k, v in sorted(self.config.consts.items())) or "KB defaults"
         rospy.loginfo(
-            f"situ: assessing {s['scene_topic']} (road {s['road_topic']}) -> {s['assessment_topic']}, "
+            f"situ: assessing {s['scene_topic']} (road {s['road_topic']}"
+            + (f", gaze {s['gaze_topic']}" if s["gaze_topic"] else "") + f") -> {s['assessment_topic']}, "
             f"{s['attention_topic']}" + (f", {s['json_topic']}" if self.pub_json else "") + f"; {consts}"
         )
 
@@ -414,6 +533,15 @@ class SituNode:
             valid = record is not None and counter.valid(record)   # against the road that came before it
             number = counter.scene(getattr(msg, "t", None), valid=valid)
             self.slot.put((number, msg, record))   # converted once: the worker takes the record
+
+    def _on_gaze(self, msg) -> None:
+        try:
+            record = rosmsg.gaze_sample_to_record(msg)
+        except Exception as err:  # noqa: BLE001 - a message object we cannot read
+            self.malformed += 1
+            self.rospy.logwarn(f"situ: skipping a gaze sample that does not convert: {err!r}")
+            return
+        self.state.add_gaze(record)
 
     def _on_road(self, msg) -> None:
         from situ.frame import parse_road
@@ -467,9 +595,11 @@ class SituNode:
 
     def _report(self, log) -> None:
         st = self.state
+        gaze = (f"; {st.gaze_samples} gaze samples received, {st.gaze_problems} gaze data problems skipped"
+                + (f", {st.gaze_dropped} samples dropped" if st.gaze_dropped else "")) if st.gaze_samples else ""
         log(
             f"situ: {self.slot.received} scenes received, {st.assessed} assessed, "
-            f"{self.slot.dropped} dropped (newer frame waiting), {self.malformed + st.skipped} skipped"
+            f"{self.slot.dropped} dropped (newer frame waiting), {self.malformed + st.skipped} skipped{gaze}"
         )
 
     def _handle_road(self, record: dict, drive: int) -> None:
@@ -523,6 +653,7 @@ def run_node(
     base_config: Config | None = None,
     defaults: Mapping[str, Any] | None = None,
     live: Any = None,
+    gaze_settings=None,
 ) -> int:
     """Initialise rospy, build the node and spin until shutdown (Ctrl-C). ``live``: a callable
     returning the live view's sink (started once the node's parameters are good), or None."""
@@ -534,7 +665,7 @@ def run_node(
         print(f"situ ros: {err}", file=sys.stderr, flush=True)
         return 2
     try:
-        node = SituNode(base_config, defaults)
+        node = SituNode(base_config, defaults, gaze_settings=gaze_settings)
     except ValueError as err:  # UnknownConstant, a parameter of the wrong kind
         rospy.logfatal(f"situ: not started: {err}")
         rospy.signal_shutdown("bad parameters")
@@ -563,6 +694,7 @@ def play(
     rate: float = 1.0,
     scene_topic: str = SCENE_TOPIC,
     road_topic: str = ROAD_TOPIC,
+    gaze_topic: str = GAZE_TOPIC,
     name: str = "situ_play",
     argv: list[str] | None = None,
     wait: float = 1.0,
@@ -571,6 +703,8 @@ def play(
 ) -> int:
     """Publish records (a scenario or a recording) on the scene and road topics in scene time
     scaled by ``rate`` (0: as fast as possible). The road is latched. Returns the frames sent.
+    Gaze sample lines (``{"gaze_sample": ...}``, situ.sources.read_raw_records keeps them) go out on
+    ``gaze_topic`` as situ_msgs/GazeSample in their turn, as they are (the node judges them).
 
     A record that does not fit the messages raises situ.frame.FrameError naming ``source``, the
     frame (numbered as `situ run` numbers them) and the field, as does a line ``records`` cannot
@@ -584,6 +718,7 @@ def play(
     flavour = rosmsg.GenpyFlavour(classes)
     pub_scene = rospy.Publisher(scene_topic, classes["situ_msgs/Scene"], queue_size=100)
     pub_road = rospy.Publisher(road_topic, classes["situ_msgs/Road"], queue_size=1, latch=True)
+    pub_gaze = rospy.Publisher(gaze_topic, classes["situ_msgs/GazeSample"], queue_size=1000)
     deadline = time.monotonic() + wait  # let subscribers connect
     while time.monotonic() < deadline and not rospy.is_shutdown():
         time.sleep(0.05)
@@ -604,6 +739,18 @@ def play(
                 # the road and the scenes go over separate connections: give the road a head start, or a
                 # node that does not wait for the road assesses the first scene without it
                 time.sleep(min(wait, 0.5))
+                continue
+            if isinstance(record, Mapping) and "gaze_sample" in record:
+                try:
+                    sample = rosmsg.record_to_gaze_sample(record, flavour, 0)
+                except rosmsg.MessageError as err:
+                    raise record_error(err, source, None) from None
+                if t0 is not None and rate > 0 and math.isfinite(sample.t):
+                    delay = wall0 + (sample.t - t0) / rate - time.monotonic()
+                    if delay > 0:
+                        time.sleep(delay)
+                sample.header = flavour.header(rospy.Time.now().to_nsec())
+                pub_gaze.publish(sample)
                 continue
             try:
                 scene = rosmsg.record_to_scene(record, flavour, 0)   # checks t, the fields, the values

@@ -47,7 +47,7 @@ PACKAGE = "situ_msgs"
 
 #: The message types, in dependency order (as in ros/situ_msgs/CMakeLists.txt).
 TYPE_NAMES = (
-    "Ego", "Automation", "Vehicle", "Gaze", "LaneEnd", "Road", "Scene",
+    "Ego", "Automation", "Vehicle", "Gaze", "LaneEnd", "Road", "Scene", "GazeSample",
     "Detail", "Cause", "Divergence", "Gap", "Relation", "Fluent", "Location", "LaneChange", "Position",
     "View", "Score", "VehicleStatus", "Awareness", "SagatQuery", "Assessment",
 )  # fmt: skip
@@ -55,6 +55,7 @@ TYPE_NAMES = (
 # rosbags type names (ROS 2 spelling, used by rosbags for both ROS versions)
 SCENE = f"{PACKAGE}/msg/Scene"
 ROAD = f"{PACKAGE}/msg/Road"
+GAZE_SAMPLE = f"{PACKAGE}/msg/GazeSample"
 ASSESSMENT = f"{PACKAGE}/msg/Assessment"
 STRING = "std_msgs/msg/String"
 
@@ -145,7 +146,7 @@ def genpy_classes() -> dict[str, type]:
     import genpy.dynamic
 
     classes: dict[str, type] = {}
-    for top in ("Scene", "Road", "Assessment"):
+    for top in ("Scene", "Road", "GazeSample", "Assessment"):
         text, _ = ros1_definition(f"{PACKAGE}/{top}")
         for name, cls in genpy.dynamic.generate_dynamic(f"{PACKAGE}/{top}", text).items():
             classes.setdefault(name, cls)
@@ -480,6 +481,34 @@ def road_to_record(msg) -> dict:
         road["lanes"] = [int(x) for x in msg.lanes]
     road["lane_ends"] = [{"lane": int(le.lane), "x": float(le.x)} for le in msg.lane_ends]
     return {"road": road}
+
+
+# --------------------------------------------------------------------------------------------
+# gaze samples: records ↔ GazeSample
+
+
+def record_to_gaze_sample(record: Mapping, flavour, stamp_ns: int | None = None, frame_id: str = FRAME_ID):
+    """A gaze sample line ``{"gaze_sample": {...}}`` (docs/FORMATS.md) as a ``situ_msgs/GazeSample``;
+    ``stamp_ns`` defaults to ``t``. Only the types are checked (a NaN, a confidence of 0, a time
+    that goes back travel as they are: the receiver's situ.gaze judges them, as for a file)."""
+    g = _get(record, "gaze_sample", "")
+    t = _float(_get(g, "t", "gaze_sample"), "gaze_sample.t")
+    return flavour.make(
+        f"{PACKAGE}/GazeSample",
+        header=flavour.header(seconds_to_ns(t) if stamp_ns is None and math.isfinite(t) else (stamp_ns or 0),
+                              frame_id),
+        t=t,
+        frame=_str(_get(g, "frame", "gaze_sample"), "gaze_sample.frame"),
+        origin=flavour.floats(_vec3(_get(g, "origin", "gaze_sample"), "gaze_sample.origin")),
+        direction=flavour.floats(_vec3(_get(g, "direction", "gaze_sample"), "gaze_sample.direction")),
+        confidence=_float(_get(g, "confidence", "gaze_sample"), "gaze_sample.confidence"),
+    )
+
+
+def gaze_sample_to_record(msg) -> dict:
+    """A ``situ_msgs/GazeSample`` (either flavour) as a gaze sample line; converted, not validated."""
+    return {"gaze_sample": {"t": float(msg.t), "frame": str(msg.frame), "origin": _vec(msg.origin),
+                            "direction": _vec(msg.direction), "confidence": float(msg.confidence)}}
 
 
 # --------------------------------------------------------------------------------------------

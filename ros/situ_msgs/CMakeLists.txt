@@ -4,7 +4,7 @@ project(situ_msgs)
 # The message files, in dependency order. situ itself needs no build: its Python host reads
 # these files at run time (rosbags for bags, genpy for the live ROS 1 node).
 set(SITU_MSGS
-  Ego.msg Automation.msg Vehicle.msg Gaze.msg LaneEnd.msg Road.msg Scene.msg
+  Ego.msg Automation.msg Vehicle.msg Gaze.msg LaneEnd.msg Road.msg Scene.msg GazeSample.msg
   Detail.msg Cause.msg Divergence.msg Gap.msg Relation.msg Fluent.msg Location.msg LaneChange.msg Position.msg
   View.msg Score.msg VehicleStatus.msg Awareness.msg SagatQuery.msg Assessment.msg
 )

@@ -40,6 +40,14 @@ def register(subparsers) -> None:
     )
     p.add_argument("--scene-topic", default=None, metavar="TOPIC", help="default /situ/scene")
     p.add_argument("--road-topic", default=None, metavar="TOPIC", help="default /situ/road")
+    p.add_argument("--gaze-topic", default=None, metavar="TOPIC",
+                   help="gaze samples (situ_msgs/GazeSample), merged with the scenes by time as `situ run "
+                        "--gaze` merges a file; default /situ/gaze, '' subscribes to none")
+    p.add_argument("--gaze-wait", type=float, default=None, metavar="S",
+                   help="how long a scene waits for the gaze sample at or past its time, once samples "
+                        "came (default 0.05)")
+    p.add_argument("--gaze-param", action="append", default=[], metavar="NAME=VALUE",
+                   help="an eye-movement detection threshold, e.g. fixation_velocity=30 (docs/FORMATS.md)")
     p.add_argument("--assessment-topic", default=None, metavar="TOPIC", help="default /situ/assessment")
     p.add_argument("--attention-topic", default=None, metavar="TOPIC", help="default /situ/attention_target")
     p.add_argument("--json-topic", default=None, metavar="TOPIC",
@@ -71,6 +79,8 @@ def register(subparsers) -> None:
     q.add_argument("--rate", type=float, default=1.0, help="speed factor, 0 = as fast as possible (default 1)")
     q.add_argument("--scene-topic", default="/situ/scene", metavar="TOPIC")
     q.add_argument("--road-topic", default="/situ/road", metavar="TOPIC")
+    q.add_argument("--gaze-topic", default="/situ/gaze", metavar="TOPIC",
+                   help="the recording's gaze sample lines (default /situ/gaze)")
     q.add_argument("--wait", type=float, default=1.0, metavar="S",
                    help="seconds to let subscribers connect before the first frame (default 1)")
     q.add_argument("ros_args", nargs="*", metavar="ROS_ARG")
@@ -93,6 +103,8 @@ def register(subparsers) -> None:
                    help="bag time of t=0 in seconds (default 1: ROS 1 tools skip time 0)")
     b.add_argument("--scene-topic", default="/situ/scene", metavar="TOPIC")
     b.add_argument("--road-topic", default="/situ/road", metavar="TOPIC")
+    b.add_argument("--gaze-topic", default="/situ/gaze", metavar="TOPIC",
+                   help="the recording's gaze sample lines, as situ_msgs/GazeSample (default /situ/gaze)")
     b.set_defaults(func=run_bag)
     declare(b, output=EITHER)
 
@@ -123,11 +135,17 @@ def run(args: argparse.Namespace) -> int:
     from situ.ros_node import run_node
 
     defaults = {}
-    for key in ("scene_topic", "road_topic", "assessment_topic", "attention_topic", "json_topic", "wait_for_road"):
+    for key in ("scene_topic", "road_topic", "gaze_topic", "gaze_wait", "assessment_topic", "attention_topic",
+                "json_topic", "wait_for_road"):
         value = getattr(args, key)
         if value is not None:
             defaults[key] = value
     try:
+        from situ.eye_movements import GazeSettings
+
+        gaze_settings = GazeSettings.from_items(args.gaze_param)
+        if args.gaze_wait is not None and not 0 <= args.gaze_wait < float("inf"):
+            raise ValueError(f"--gaze-wait {args.gaze_wait}: expected a number of seconds >= 0")
         config = Config(consts=dict(args.const), max_vehicles=args.max_vehicles)
     except ValueError as err:
         print(f"situ ros: {err}", file=sys.stderr)
@@ -145,7 +163,7 @@ def run(args: argparse.Namespace) -> int:
 
     live = (lambda: open_live(args)) if args.live else None
     return run_node([sys.argv[0], *args.ros_args], name=args.name, base_config=config, defaults=defaults,
-                    live=live)
+                    live=live, gaze_settings=gaze_settings)
 
 
 def run_play(args: argparse.Namespace) -> int:
@@ -161,17 +179,18 @@ def run_play(args: argparse.Namespace) -> int:
         return 1
     from situ.frame import FrameError
     from situ.ros_node import Played, play
-    from situ.sources import read_records
+    from situ.sources import read_raw_records
     from situ.sources.bags import BagError
 
     _master_hint("situ ros-play")
     played = Played()
     try:
         play(
-            read_records(args.recording),
+            read_raw_records(args.recording),
             rate=args.rate,
             scene_topic=args.scene_topic,
             road_topic=args.road_topic,
+            gaze_topic=args.gaze_topic,
             argv=[sys.argv[0], *args.ros_args],
             wait=args.wait,
             source=args.recording,
@@ -195,13 +214,14 @@ def _frames(n: int) -> str:
 def run_bag(args: argparse.Namespace) -> int:
     from situ.frame import FrameError
     from situ.rosmsg import MessageError
-    from situ.sources import read_records
+    from situ.sources import read_raw_records
     from situ.sources.bags import BagError, convert_records_to_bag
 
     try:
         frames = convert_records_to_bag(
-            args.output, read_records(args.input), args.fmt,
-            scene_topic=args.scene_topic, road_topic=args.road_topic, start=args.start, source=args.input,
+            args.output, read_raw_records(args.input), args.fmt,
+            scene_topic=args.scene_topic, road_topic=args.road_topic, gaze_topic=args.gaze_topic,
+            start=args.start, source=args.input,
         )
     except FrameError as err:     # a record that does not fit the messages, a line that is no JSON
         print(f"situ ros-bag: bad input: {err}", file=sys.stderr)

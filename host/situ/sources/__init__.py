@@ -23,7 +23,7 @@ def read_records(path: str | Path, gaze: str | Path | None = None, *, gaze_forma
     a JSON-lines recording, and those of a gaze file (`gaze`: situ's gaze sample lines or a tracker's
     export, situ.trackers), merged by time, become GazeFrames (situ.gaze)."""
     records = _read_records(path)
-    if gaze is None and not isinstance(records, JsonlRecords):
+    if gaze is None and not isinstance(records, JsonlRecords) and not _is_bag(Path(path)):
         return records
     from ..gaze import GazeStream
     samples = None
@@ -31,6 +31,12 @@ def read_records(path: str | Path, gaze: str | Path | None = None, *, gaze_forma
         from ..trackers import read_gaze_file
         samples = read_gaze_file(gaze, gaze_format, tracker_pose=tracker_pose, offset=gaze_offset)
     return GazeStream(records, samples, settings=gaze_settings)
+
+
+def read_raw_records(path: str | Path) -> Iterator[dict]:
+    """The records of a recording as stored: its gaze sample lines are records of their own
+    (``{"gaze_sample": ...}``), not merged into frames (what `situ ros-play` and `ros-bag` pass on)."""
+    return _read_records(path)
 
 
 def _read_records(path: str | Path) -> Iterator[dict]:

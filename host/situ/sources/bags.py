@@ -26,6 +26,8 @@ on ``/situ/attention_target``.
 
 from __future__ import annotations
 
+import math
+
 import shutil
 import tempfile
 from pathlib import Path
@@ -35,6 +37,7 @@ from situ import rosmsg
 
 SCENE_TOPIC = "/situ/scene"
 ROAD_TOPIC = "/situ/road"
+GAZE_TOPIC = "/situ/gaze"
 ASSESSMENT_TOPIC = "/situ/assessment"
 ATTENTION_TOPIC = "/situ/attention_target"
 
@@ -184,10 +187,12 @@ def _messages(path: str | Path, topics: Mapping[str, tuple[str, bool]]) -> Itera
 
 
 def read_bag_records(
-    path: str | Path, *, scene_topic: str = SCENE_TOPIC, road_topic: str = ROAD_TOPIC
+    path: str | Path, *, scene_topic: str = SCENE_TOPIC, road_topic: str = ROAD_TOPIC,
+    gaze_topic: str | None = GAZE_TOPIC,
 ) -> Iterator[dict]:
-    """The records (docs/FORMATS.md dicts) of a recording: road records and frame records in bag time
-    order; a road message stamped at the same time as a scene comes first.
+    """The records (docs/FORMATS.md dicts) of a recording: road records, frame records and the gaze
+    sample lines of ``gaze_topic`` (situ_msgs/GazeSample, optional) in bag time order; a road message
+    or a gaze sample stamped at the same time as a scene comes first.
 
     Works for ROS 1 bags, ROS 2 bag directories (sqlite3 or MCAP) and bare ``.mcap``/``.db3``
     files. Raises BagError for a bag without ``scene_topic`` or with other message types there.
@@ -195,12 +200,17 @@ def read_bag_records(
     """
     pending: list[dict] = []  # scene records at pending_ts
     pending_ts = None
-    stream = _messages(path, {road_topic: (rosmsg.ROAD, False), scene_topic: (rosmsg.SCENE, True)})
+    topics = {road_topic: (rosmsg.ROAD, False), scene_topic: (rosmsg.SCENE, True)}
+    if gaze_topic:
+        topics[gaze_topic] = (rosmsg.GAZE_SAMPLE, False)
+    stream = _messages(path, topics)
     for topic, timestamp, msg in stream:
         if pending and timestamp != pending_ts:
             yield from pending
             pending = []
-        if topic == road_topic:
+        if topic == gaze_topic:
+            yield rosmsg.gaze_sample_to_record(msg)
+        elif topic == road_topic:
             yield rosmsg.road_to_record(msg)
         else:
             pending.append(rosmsg.scene_to_record(msg))
@@ -371,11 +381,13 @@ def convert_records_to_bag(
     *,
     scene_topic: str = SCENE_TOPIC,
     road_topic: str = ROAD_TOPIC,
+    gaze_topic: str = GAZE_TOPIC,
     start: float = DEFAULT_START,
     source: str = "<input>",
 ) -> int:
-    """Write records (e.g. a JSON-lines scenario) into a new bag as Road and Scene messages;
-    returns the number of frames.
+    """Write records (e.g. a JSON-lines scenario) into a new bag as Road and Scene messages, and its
+    gaze sample lines as GazeSample messages on ``gaze_topic`` (stamped ``start + t``, as they are:
+    the reader's situ.gaze judges them); returns the number of frames.
 
     Bag time and header stamps are ``start + t`` seconds; a road record is stamped like the frame
     after it (the reader yields it first) and its topic is latched in a ROS 1 bag. A record that
@@ -390,7 +402,7 @@ def convert_records_to_bag(
         next_t = [None] * (len(records) + 1)  # the t of the next frame at or after each index
         upcoming = None
         for i in range(len(records) - 1, -1, -1):
-            if "road" not in records[i]:
+            if "road" not in records[i] and "gaze_sample" not in records[i]:
                 upcoming = records[i].get("t", upcoming)
             next_t[i] = upcoming
         for i, record in enumerate(records):
@@ -402,6 +414,16 @@ def convert_records_to_bag(
                 except rosmsg.MessageError as err:
                     raise record_error(err, source, None) from None
                 writer.write(road_topic, rosmsg.ROAD, msg, ns, latched=True)
+            elif isinstance(record, Mapping) and "gaze_sample" in record:
+                try:
+                    msg = rosmsg.record_to_gaze_sample(record, flavour, 0)
+                    ns = rosmsg.seconds_to_ns(start + msg.t) if math.isfinite(msg.t) else None
+                    if ns is None or ns < 0:
+                        raise rosmsg.MessageError(f"{msg.t}: no time for a bag", "gaze_sample.t")
+                    msg.header = flavour.header(ns)
+                except rosmsg.MessageError as err:
+                    raise record_error(err, source, None) from None
+                writer.write(gaze_topic, rosmsg.GAZE_SAMPLE, msg, ns)
             else:
                 try:
                     t = record.get("t") if isinstance(record, Mapping) else None
