@@ -31,7 +31,7 @@ def simulate(profile: str = "attentive", seed: int = 1, rate: float = 10.0):
 
 
 def frames(records):
-    return [r for r in records if "road" not in r]
+    return [r for r in records if "road" not in r and "gaze_sample" not in r]
 
 
 def lane_end_x(records) -> float:
@@ -362,3 +362,95 @@ def test_situ_simulate_writes_assessments_to_stdout(capsys):
     captured = capsys.readouterr()
     lines = captured.out.splitlines()
     assert len(lines) == 5 and all(json.loads(x)["t"] > 0 for x in lines)
+
+
+# -- mirror checks before the lane change ---------------------------------------------------
+
+def _kb_has_mirror_rules() -> bool:
+    """The KB decides what a fixation on a mirror perceives (issue 26's mirror rules)."""
+    from situ.kb import kb_dir
+
+    return any("mirror" in p.name for p in kb_dir().rglob("*.lp") if "tests" not in p.parts)
+
+
+LEFT_MIRROR_BEHIND = (2.0, 60.0)   # m behind the ego centre: what a passenger car's left mirror shows
+
+
+@functools.lru_cache(maxsize=None)
+def mirror_drive(mirror_check: bool, gaze_rate: float | None):
+    """The attentive driver (seed 1) on the construction site, with or without mirror checks, its
+    eye data per frame or as a 120 Hz gaze stream; 22 s at 5 Hz take the lane change in."""
+    from situ.gaze import GazeStream
+    from situ.pipeline import assess_records
+
+    sim = SumoSimulation(SimulationConfig(profile="attentive", seed=1, duration=22.0, rate=5.0,
+                                          gaze_rate=gaze_rate, mirror_check=mirror_check))
+    records = list(sim.records())
+    out = [a.to_dict() for a in assess_records(GazeStream(iter(records)) if gaze_rate else records)]
+    return records, sim.log, out
+
+
+def _behind_on_target_lane(frame) -> set[str]:
+    """From the geometry: the vehicles on the lane left of the ego's, in the left mirror's view."""
+    ex, lane = frame["ego"]["position"][0], frame["ego"]["current_lane"]
+    lo, hi = LEFT_MIRROR_BEHIND
+    return {v["ID"] for v in frame["vehicles"] if v["lane"] == lane + 1 and lo < ex - v["position"][0] < hi}
+
+
+@pytest.mark.parametrize("gaze_rate", [
+    None,
+    pytest.param(120.0, marks=pytest.mark.skipif(not _kb_has_mirror_rules(),
+                                                 reason="the KB's mirror rules are not merged yet")),
+], ids=["per-frame", "gaze-stream"])
+def test_the_no_mirror_check_driver_misses_the_cars_behind_on_the_target_lane(gaze_rate):
+    """Before changing to the left lane the attentive driver looks in the left mirror (or over the
+    shoulder) and perceives the cars coming up behind on it; with --no-mirror-check the same driver
+    never does: those cars are unperceived (a divergence each) when the lane change starts, and L1
+    is lower. Which cars: those on the target lane 2-60 m behind the ego car at that moment."""
+    results = {}
+    for check in (True, False):
+        records, log, out = mirror_drive(check, gaze_rate)
+        assert log.lane_change_request is not None and log.lane_change_to == -2
+        at = max((f for f in frames(records) if f["t"] <= log.lane_change_request), key=lambda f: f["t"])
+        behind = _behind_on_target_lane(at)
+        seen = set().union(*(a["awareness"]["fixated"] for a in out if a["t"] <= at["t"]))
+        now = next(a for a in out if a["t"] == at["t"])
+        unperceived = {d["element"] for d in now["awareness"]["divergences"] if d["kind"] == "unperceived_vehicle"}
+        results[check] = (log, behind, seen, unperceived, now["awareness"]["l1"])
+    log, behind, seen, unperceived, l1_checked = results[True]
+    assert behind, "the scenario has cars coming up on the target lane"
+    assert behind <= seen and not behind & unperceived
+    log, behind, seen, unperceived, l1_unchecked = results[False]
+    assert behind and not behind & seen and behind <= unperceived
+    assert l1_unchecked < l1_checked
+    # the unchecked lane change: no look in a mirror or over the shoulder, started when the
+    # profile's patience ran out
+    from situ.sim.gaze_model import MIRROR_CHECKS
+
+    assert not [f for f in log.fixations if f[2] in MIRROR_CHECKS]
+    assert log.lane_change_request >= log.takeover + PROFILES["attentive"].lane_change_max_delay - 0.05
+
+
+def test_a_gaze_stream_aims_mirror_glances_at_the_mirrors():
+    """situ simulate --gaze-rate: 120 Hz gaze sample lines in the ego frame, from the eyes; during a
+    fixation on the left mirror the ray points at the left mirror's default place (CONTRACT); the
+    frames carry no per-frame eye data (a recording uses one kind)."""
+    from situ.sim.gaze_model import EYE_EGO, MIRRORS_EGO
+
+    sim = SumoSimulation(SimulationConfig(profile="attentive", seed=1, duration=16.0, rate=5.0, gaze_rate=120.0))
+    records = list(sim.records())
+    samples = [r["gaze_sample"] for r in records if "gaze_sample" in r]
+    assert len(samples) == round(16.0 * 120)
+    assert all(s["frame"] == "ego" and s["origin"] == list(EYE_EGO) for s in samples)
+    assert not any("gaze" in f or any("fixation_probability" in v for v in f["vehicles"]) for f in frames(records))
+    m = MIRRORS_EGO["mirror_left"]
+    aim = [m[i] - EYE_EGO[i] for i in range(3)]
+    on_mirror = [f for f in sim.log.fixations if f[2] == "mirror_left"]
+    assert on_mirror
+    start, end = on_mirror[0][0], on_mirror[0][1]
+    inside = [s for s in samples if start + 0.05 <= s["t"] <= end - 0.05]
+    assert inside
+    for s in inside:
+        d = s["direction"]
+        cos = sum(a * b for a, b in zip(aim, d)) / math.hypot(*aim) / math.hypot(*d)
+        assert math.degrees(math.acos(min(1.0, cos))) < 3.0   # the fixation's error: ~0.6 deg per axis

@@ -30,6 +30,13 @@ def register(sub) -> None:
     )
     p.add_argument("--profile", default="attentive",
                    help="driver profile: attentive, distracted or late_left (default: attentive)")
+    p.add_argument("--no-mirror-check", action="store_true",
+                   help="a driver who never looks in a mirror or over the shoulder (the profile without "
+                        "those looks): the lane change starts unchecked")
+    p.add_argument("--gaze-rate", type=float, default=None, metavar="HZ",
+                   help="the driver's eyes as a tracker's gaze sample stream at HZ (e.g. 120) in the ego car's "
+                        "frame instead of per-frame fixation probabilities: the KB decides what each fixation "
+                        "landed on, a mirror glance included; --record interleaves the sample lines")
     p.add_argument("--seed", type=int, default=1, help="seed of the driver model (default: 1)")
     p.add_argument("--duration", type=float, default=30.0, metavar="S",
                    help="simulated seconds (default: 30)")
@@ -109,8 +116,9 @@ def run(args) -> int:
         print(f"situ simulate: unknown profile {args.profile!r} (known: {', '.join(sorted(PROFILES))})",
               file=sys.stderr)
         return 2
-    if args.rate <= 0 or args.duration <= 0 or args.step_length <= 0:
-        print("situ simulate: --rate, --duration and --step-length must be positive", file=sys.stderr)
+    if args.rate <= 0 or args.duration <= 0 or args.step_length <= 0 or (args.gaze_rate is not None
+                                                                         and not args.gaze_rate > 0):
+        print("situ simulate: --rate, --duration, --step-length and --gaze-rate must be positive", file=sys.stderr)
         return 2
     every = max(1, round(1.0 / (args.rate * args.step_length)))
     if abs(every * args.step_length * args.rate - 1.0) > 1e-6:
@@ -136,7 +144,8 @@ def run(args) -> int:
         assessor = Assessor(config=sim_config, source="sumo:construction_site")
     config = SimulationConfig(profile=args.profile, seed=args.seed, duration=args.duration, rate=args.rate,
                               traffic_seed=args.traffic_seed, step_length=args.step_length,
-                              tor_budget=args.tor_budget)
+                              tor_budget=args.tor_budget, gaze_rate=args.gaze_rate,
+                              mirror_check=not args.no_mirror_check)
     if getattr(args, "map", None):
         if not Path(args.map).is_file():
             print(f"situ simulate: --map {args.map}: no such file", file=sys.stderr)
@@ -165,30 +174,24 @@ def run(args) -> int:
     last_second = None
     sim_t = 0.0
     start = time.perf_counter()
+    stream = None
+    if args.gaze_rate:   # the samples merged with the frames as `situ run` merges them (situ.gaze)
+        from ..gaze import GazeStream
+
+        stream = GazeStream(iter(()), source="sumo:construction_site")
+
+    def assessed(raw):
+        if stream is None:
+            return [to_road(raw)]
+        return stream.push(raw if "gaze_sample" in raw else to_road(raw))
+
     try:
         for raw in simulation.records():
             if record_file is not None:
                 record_file.write(_dump(_relative_map(raw, args.record)) + "\n")
-            record = to_road(raw)
-            try:
-                assessment = assessor.feed(record) if assessor is not None else None
-            except FrameError as err:   # a live source skips bad frames and logs them
-                skipped += 1
-                print(f"situ simulate: skipped bad frame: {err}", file=sys.stderr)
-                continue
-            if live is not None:   # hands the frame over; the view never holds up the simulation
-                live.write(record, assessment)
-            if "road" in record:
-                continue
-            frames += 1
-            sim_t = record["t"]
-            if assessment is not None:
-                out.write(assessment.to_json() + "\n")
-            second = int(sim_t)
-            if not args.quiet and second != last_second:
-                last_second = second
-                print(_summary(record, assessment.to_dict() if assessment is not None else None),
-                      file=sys.stderr, flush=True)
+            for record in assessed(raw):
+                frames, skipped, sim_t, last_second = _one(record, assessor, live, out, args, frames, skipped,
+                                                           sim_t, last_second)
     finally:
         if live is not None:
             live.close()
@@ -212,6 +215,32 @@ def run(args) -> int:
         print(f"situ simulate: stopped at {log.stopped:.1f} s of {args.duration:g} s: {log.stop_reason}",
               file=sys.stderr)
     return 0
+
+
+def _one(record, assessor, live, out, args, frames, skipped, sim_t, last_second):
+    """Assess one record of the simulation and write what comes of it; the counters after it."""
+    from ..frame import FrameError, SkippedRecord
+
+    if isinstance(record, SkippedRecord) and assessor is None:
+        return frames, skipped + 1, sim_t, last_second
+    try:
+        assessment = assessor.feed(record) if assessor is not None else None
+    except FrameError as err:   # a live source skips bad frames and logs them
+        print(f"situ simulate: skipped bad frame: {err}", file=sys.stderr)
+        return frames, skipped + 1, sim_t, last_second
+    if live is not None:   # hands the frame over; the view never holds up the simulation
+        live.write(record, assessment)
+    if "road" in record:
+        return frames, skipped, sim_t, last_second
+    sim_t = record["t"]
+    if assessment is not None:
+        out.write(assessment.to_json() + "\n")
+    second = int(sim_t)
+    if not args.quiet and second != last_second:
+        last_second = second
+        print(_summary(record, assessment.to_dict() if assessment is not None else None),
+              file=sys.stderr, flush=True)
+    return frames + 1, skipped, sim_t, last_second
 
 
 def _map_view(simulation, args):

@@ -429,6 +429,42 @@ class DriverModel:
         return GazeSample(origin, direction, fix.aoi, fix.target, out)
 
 
+#: The looks that see what is behind and beside the car: the mirrors and the shoulder check.
+MIRROR_CHECKS = ("mirror_left", "mirror_rear", "mirror_right", "left_lane")
+
+# A tracker's view of the model (situ simulate --gaze-rate): the eyes and the mirrors in the ego
+# car's frame (x forward, y left, z up; metres), CONTRACT.md's defaults for a passenger car.
+EYE_EGO = (0.0, 0.35, 1.2)
+MIRRORS_EGO = {"mirror_left": (0.5, 1.0, 1.1), "mirror_right": (0.5, -1.0, 1.1), "mirror_rear": (0.7, 0.0, 1.3)}
+
+
+def without_mirror_checks(profile: Profile) -> Profile:
+    """The profile of a driver who never looks in a mirror or over the shoulder (`situ simulate
+    --no-mirror-check`): the weights of MIRROR_CHECKS are 0 in every phase, so the lane change
+    starts unchecked, ``lane_change_max_delay`` after taking over."""
+    weights = {phase: {aoi: w for aoi, w in ws.items() if aoi not in MIRROR_CHECKS}
+               for phase, ws in profile.weights.items()}
+    return replace(profile, name=f"{profile.name}_no_mirror_check", weights=weights)
+
+
+def ego_frame_sample(model: DriverModel, t: float, ego: EgoPose, objects: list[SceneObject]) -> dict:
+    """A tracker's gaze sample line (docs/FORMATS.md) of the model at t, in the ego car's frame: from
+    the eyes (EYE_EGO) to the mirror for a mirror glance (MIRRORS_EGO: what the mirror shows is the
+    KB's decision), else along the model's ray; each fixation keeps its angular error. During a
+    saccade the eye is already on its way to the next fixation's target."""
+    fix = model.current
+    if fix is not None and fix.aoi in MIRRORS_EGO:
+        m = MIRRORS_EGO[fix.aoi]
+        direction = _rotate(_unit((m[0] - EYE_EGO[0], m[1] - EYE_EGO[1], m[2] - EYE_EGO[2])), fix.error[0],
+                            fix.error[1])
+    else:
+        world = model.sample(t, ego, objects).direction
+        c, s = math.cos(-ego.yaw), math.sin(-ego.yaw)
+        direction = (world[0] * c - world[1] * s, world[0] * s + world[1] * c, world[2])
+    return {"gaze_sample": {"t": t, "frame": "ego", "origin": list(EYE_EGO),
+                            "direction": [round(v, 5) for v in direction], "confidence": 1.0}}
+
+
 def profile_names() -> list[str]:
     return sorted(PROFILES)
 

@@ -107,6 +107,10 @@ class SimulationConfig:
     ego_id: str = "ego"
     decimals: int = 3  # floats in the records are rounded to this many decimals
     map: Path | None = None  # an OpenDRIVE map or SUMO network: the take-over on it (sim/map_scenario.py)
+    # A tracker's gaze samples at this rate (Hz) instead of the frames' fixation_probability and gaze
+    # (situ.sim.gaze_model.ego_frame_sample; the frames then carry no eye data); None: none
+    gaze_rate: float | None = None
+    mirror_check: bool = True   # False: the driver never looks in a mirror or over the shoulder
 
 
 @dataclass
@@ -149,7 +153,14 @@ class SumoSimulation:
             self.net_file = build_network(self.config.scenario_dir)
             self.route_file = Path(self.config.scenario_dir) / ROUTE_FILE
             self.layout = RoadLayout.from_net(self.net_file)
-        self.driver = DriverModel(self.config.profile, self.config.seed)
+        profile = self.config.profile
+        if not self.config.mirror_check:
+            from ..sim.gaze_model import PROFILES, without_mirror_checks
+
+            profile = without_mirror_checks(PROFILES[profile] if isinstance(profile, str) else profile)
+        self.driver = DriverModel(profile, self.config.seed)
+        if self.config.gaze_rate is not None and not self.config.gaze_rate > 0:
+            raise ValueError(f"the gaze rate must be positive, not {self.config.gaze_rate}")
         ends = [e["x"] for e in self.layout.lane_ends]
         # The ODD boundary: the automation cannot drive through the construction site (on a map:
         # the end of the main route).
@@ -256,6 +267,12 @@ class SumoSimulation:
                                        height=states[vid]["height"], type=states[vid]["type"])
                            for vid in visible]
                 self.driver.step(t, pose, objects)
+                if c.gaze_rate:   # the samples of (t - step, t], at the step's scene
+                    from ..sim.gaze_model import ego_frame_sample
+
+                    k0 = math.floor((t - c.step_length) * c.gaze_rate + 1e-9) + 1
+                    for k in range(max(k0, 0), math.floor(t * c.gaze_rate + 1e-9) + 1):
+                        yield ego_frame_sample(self.driver, round(k / c.gaze_rate, 6), pose, objects)
 
                 # what the driver does: take over, then start the lane change to the left
                 if automation and self.driver.takeover_due(t):
@@ -363,6 +380,9 @@ class SumoSimulation:
             # simulator at odds with itself. On a map the lanes are the map's (docs/FORMATS.md).
             for v in vehicles:
                 del v["lane"]
+        if self.config.gaze_rate:   # the eye data are the gaze samples
+            for v in vehicles:
+                del v["fixation_probability"], v["fixation_time"]
         frame = {
             "t": r(t),
             "ego": {
@@ -389,6 +409,8 @@ class SumoSimulation:
         }
         if on_map:
             del frame["ego"]["current_lane"]
+        if self.config.gaze_rate:
+            del frame["gaze"]
         return frame
 
 
