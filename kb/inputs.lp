@@ -97,6 +97,21 @@ The smallest angular distance A (millidegrees, rounded up) between a gaze ray of
 *%
 #defined gaze_angle/4.
 
+%*! gaze_stream(T)
+Frame T has its eye data from a gaze stream (its segments, gaze_segment/4, may be none: a frame of saccades). The mirrors and the blind spot (ec/mirrors.lp) are placed in these frames only.
+*%
+#defined gaze_stream/1.
+
+%*! gaze_mirror_angle(S,M,A,T)
+The smallest angular distance A (millidegrees, rounded up) between a gaze ray of segment S and the centre of the ego car's mirror M (left, right, interior; placed as the ego record says, or at the defaults of docs/FORMATS.md).
+*%
+#defined gaze_mirror_angle/4.
+
+%*! gaze_yaw(S,Y,T)
+The yaw Y (millidegrees, rounded toward 0) of segment S's gaze direction in the ego car's frame, the median of its samples: 0 straight ahead, positive to the left (90000: square to the left), negative to the right, up to 180000 behind.
+*%
+#defined gaze_yaw/3.
+
 %*! automation_state(B,T)
 The ego automation is active (B = true) or not (B = false) at frame T, as sensed.
 *%

@@ -10,6 +10,8 @@
 #include "ec/core.lp".
 #include "ec/epistemic.lp".
 #include "ec/gaze_events.lp".
+#include "ec/mirrors.lp".
+#include "ec/gaze_targets.lp".
 #include "tasks/takeover.lp".
 #include "tasks/lane_change.lp".
 #include "tasks/awareness.lp".
@@ -40,3 +42,4 @@
 #show because/4.
 #show detail/6.
 #show sagat/5.
+#show gaze_target/2.

@@ -161,6 +161,9 @@ class Awareness:
     fixated: list[str] = field(default_factory=list)
     relevant: list[str] = field(default_factory=list)
     vehicle_status: dict[str, str] = field(default_factory=dict)
+    # where the driver looked since the previous frame (gaze_target/2): vehicle ids, "road",
+    # "mirror(left)", "mirror(right)", "mirror(interior)", "shoulder(left)", "shoulder(right)"
+    gaze_targets: list[str] = field(default_factory=list)
 
     # The paper's three levels, for the host API (None when the KB gives no such score).
     @property
@@ -179,7 +182,8 @@ class Awareness:
         return {**self.scores, "levels": list(self.scores),
                 "divergences": [asdict(d) for d in self.divergences],
                 "attention_target": self.attention_target, "fixated": self.fixated,
-                "relevant": self.relevant, "vehicle_status": self.vehicle_status}
+                "relevant": self.relevant, "vehicle_status": self.vehicle_status,
+                "gaze_targets": self.gaze_targets}
 
 
 @dataclass
@@ -328,6 +332,7 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
     targets = [element_text(x) for (x,) in model.get("attention_target")]
     relevant = sorted(e.string for (e,) in model.get("relevant"))
     status = dict(sorted((e.string, text(s)) for e, s in model.get("vehicle_status")))
+    gaze_targets = sorted(text(x) for (x,) in model.get("gaze_target"))
 
     for w, view in views.items():
         view.entities.sort()
@@ -342,7 +347,7 @@ def drain(model: Model, frame: int, t: float, ego: str, dimensions: dict[str, tu
     awareness = Awareness(
         scores=scores, divergences=divergences,
         attention_target=targets[0] if targets else None,
-        fixated=fixated, relevant=relevant, vehicle_status=status,
+        fixated=fixated, relevant=relevant, vehicle_status=status, gaze_targets=gaze_targets,
     )
     # SAGAT queries: the world view's answer is the truth, the driver view's the prediction (a view
     # with several answers to one query gets them all, sorted, joined by "|").

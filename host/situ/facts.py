@@ -121,6 +121,23 @@ class GazeAngle(Predicate, name="gaze_angle"):
     t = IntegerField
 
 
+class GazeStreamFact(Predicate, name="gaze_stream"):
+    t = IntegerField
+
+
+class GazeMirrorAngle(Predicate, name="gaze_mirror_angle"):
+    number = IntegerField
+    mirror = ConstantField        # interior, left or right
+    angle = IntegerField          # millidegrees, rounded up
+    t = IntegerField
+
+
+class GazeYaw(Predicate, name="gaze_yaw"):
+    number = IntegerField
+    yaw = IntegerField            # millidegrees to the left in the ego frame, rounded toward 0
+    t = IntegerField
+
+
 class AutomationState(Predicate, name="automation_state"):
     value = ConstantField
     t = IntegerField
@@ -170,7 +187,8 @@ class Was(Predicate, name="was"):
 
 
 INPUT_PREDICATES = [Now, Step, Clock, Lane, LaneEndFact, AgainstReferenceLine, EgoFact, Entity, Dimension,
-                    Sensed, Predicted, RowNext, RowFirst, Fixation, FixationTime, GazeSegment, GazeAngle, AutomationState, TakeoverRequest,
+                    Sensed, Predicted, RowNext, RowFirst, Fixation, FixationTime, GazeSegment, GazeAngle,
+                    GazeStreamFact, GazeMirrorAngle, GazeYaw, AutomationState, TakeoverRequest,
                     TimeUntilOddBoundary, CriticalityLevel, TakeoverReason, Audio, Indicator,
                     SpeedLimit, Was]
 _UNIFIER = SymbolPredicateUnifier(predicates=INPUT_PREDICATES)
@@ -297,8 +315,13 @@ def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
     if window is not None:   # a gaze stream's fixations and pursuits since the previous frame (situ.gaze)
         for number, (kind, duration) in enumerate(window.segments, 1):
             out.append(Function("gaze_segment", [N(number), Function(kind), Number(duration), T]))
+        out.append(Function("gaze_stream", [T]))
         for number, vid, mdeg in window.angles:
             out.append(Function("gaze_angle", [N(number), S(vid), Number(mdeg), T]))
+        for number, name, mdeg in window.mirrors:
+            out.append(Function("gaze_mirror_angle", [N(number), Function(name), Number(mdeg), T]))
+        for number, mdeg in window.yaws:
+            out.append(Function("gaze_yaw", [N(number), Number(mdeg), T]))
 
     present = {v.id for v in frame.vehicles}
     for m in memory:

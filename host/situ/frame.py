@@ -25,6 +25,13 @@ from typing import Any
 
 DEFAULT_EGO_DIMENSION = (4.8, 1.9, 1.5)
 
+#: The ego car's mirrors (centres of the glass in the ego frame: x forward from the car's centre,
+#: y to the left, z up, metres) when the ego record names none (docs/FORMATS.md): a passenger car's
+#: exterior mirrors at the A-pillars, the interior mirror at the top of the windscreen. A mirror is
+#: a gaze target; what it shows is decided by the KB (kb/ec/mirrors.lp).
+DEFAULT_MIRRORS = (("interior", (0.7, 0.0, 1.3)), ("left", (0.5, 1.0, 1.1)), ("right", (0.5, -1.0, 1.1)))
+MIRROR_NAMES = tuple(name for name, _ in DEFAULT_MIRRORS)
+
 
 @dataclass(frozen=True, slots=True)
 class Limit:
@@ -61,6 +68,7 @@ LIMITS: dict[str, Limit] = {
     "criticality_level": Limit(0, 100, ""),
     "lane": Limit(-100, 100, ""),                        # OpenDRIVE lane ids (0 is never a lane)
     "gaze_direction": Limit(-1_000_000, 1_000_000, ""),  # any non-zero vector; only its direction counts
+    "mirror": Limit(-50, 50, "m"),                       # ego.mirrors, in the ego frame: on the car
 }
 
 
@@ -148,6 +156,8 @@ class Ego:
     current_speed_limit: float
     current_lane: int
     dimension: tuple[float, float, float]
+    # (name, (x, y, z)) of each mirror in the ego frame, by name: interior, left, right
+    mirrors: tuple[tuple[str, tuple[float, float, float]], ...] = DEFAULT_MIRRORS
 
 
 @dataclass(frozen=True, slots=True)
@@ -401,7 +411,7 @@ def parse_frame(record: dict, *, source: str = "<input>", index: int = 0,
     if previous_t is not None and t <= previous_t:
         check.fail("t", f"timestamps must increase: {t} after {previous_t}")
 
-    e = check.obj(record["ego"], "ego", EGO_FIELDS, {"dimension"})
+    e = check.obj(record["ego"], "ego", EGO_FIELDS, {"dimension", "mirrors"})
     ego = Ego(
         id=check.string(e["ID"], "ego.ID"),
         type=check.string(e["type"], "ego.type"),
@@ -416,6 +426,7 @@ def parse_frame(record: dict, *, source: str = "<input>", index: int = 0,
         current_lane=check.lane(e["current_lane"], "ego.current_lane", lanes),
         dimension=(check.vector(e["dimension"], "ego.dimension", limit="dimension")
                    if "dimension" in e else DEFAULT_EGO_DIMENSION),
+        mirrors=_mirrors(check, e["mirrors"]) if "mirrors" in e else DEFAULT_MIRRORS,
     )
 
     a = check.obj(record["automation"], "automation", AUTOMATION_FIELDS)
@@ -480,6 +491,20 @@ def parse_frame(record: dict, *, source: str = "<input>", index: int = 0,
 
     return Frame(index=index, t=t, ego=ego, automation=automation, vehicles=tuple(vehicles),
                  audio_signal=audio, gaze=gaze, gaze_window=getattr(record, "window", None))
+
+
+def _mirrors(check: _Checker, value: Any) -> tuple[tuple[str, tuple[float, float, float]], ...]:
+    """ego.mirrors: an object naming some of interior, left, right, each [x, y, z] in the ego frame
+    (metres); a mirror it does not name stays at its default."""
+    if not isinstance(value, dict):
+        check.fail("ego.mirrors", f"expected an object naming {', '.join(MIRROR_NAMES)}, got {_kind(value)}")
+    for key in value:
+        if key not in MIRROR_NAMES:
+            close = difflib.get_close_matches(str(key), MIRROR_NAMES, n=1, cutoff=0.6)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            check.fail(f"ego.mirrors.{key}", f"unknown mirror: expected one of {', '.join(MIRROR_NAMES)}{hint}")
+    return tuple((name, check.vector(value[name], f"ego.mirrors.{name}", limit="mirror") if name in value else default)
+                 for name, default in DEFAULT_MIRRORS)
 
 
 def _reason(check: _Checker, value: Any) -> str:

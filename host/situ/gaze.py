@@ -100,10 +100,15 @@ def parse_gaze_sample(record: dict, *, source: str = "<input>", previous_t: floa
 @dataclass(frozen=True, slots=True)
 class GazeWindow:
     """The eye data of one frame from a gaze stream: segments (kind, ms) numbered 1, 2, ... and
-    (segment, vehicle id, median angular distance in millidegrees, rounded up)."""
+    (segment, vehicle id, smallest angular distance in millidegrees, rounded up); per segment the
+    angular distance to each mirror of the ego car and the gaze's yaw in the ego car's frame."""
     segments: tuple[tuple[str, int], ...] = ()
     angles: tuple[tuple[int, str, int], ...] = ()
     samples: int = 0                 # the samples since the previous frame
+    # (segment, mirror name, angular distance to its centre in millidegrees, rounded up)
+    mirrors: tuple[tuple[int, str, int], ...] = ()
+    # (segment, the median yaw of its gaze in the ego frame, millidegrees to the left, toward 0)
+    yaws: tuple[tuple[int, int], ...] = ()
 
 
 class GazeFrame(dict):
@@ -153,17 +158,41 @@ def angular_distances(origins: np.ndarray, directions: np.ndarray, centres: np.n
     return np.where(hit, 0.0, angle)
 
 
+def rotations(rpy: np.ndarray) -> np.ndarray:
+    """(N,3,3): the rotation of each row of roll, pitch, yaw (radians), as rotation()."""
+    cr, sr = np.cos(rpy[:, 0]), np.sin(rpy[:, 0])
+    cp, sp = np.cos(rpy[:, 1]), np.sin(rpy[:, 1])
+    cy, sy = np.cos(rpy[:, 2]), np.sin(rpy[:, 2])
+    return np.stack([np.stack([cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr], axis=1),
+                     np.stack([sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr], axis=1),
+                     np.stack([-sp, cp * sr, cp * cr], axis=1)], axis=1)
+
+
+def point_angles(origins: np.ndarray, directions: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """(N,M) angles (radians) between N rays and the directions from their origins to M points."""
+    d = directions / np.linalg.norm(directions, axis=1, keepdims=True)
+    v = points[None, :, :] - origins[:, None, :]
+    length = np.maximum(np.linalg.norm(v, axis=2), 1e-12)
+    return np.arccos(np.clip((v * d[:, None, :]).sum(axis=2) / length, -1.0, 1.0))
+
+
 @dataclass(frozen=True)
 class _Pose:
     t: float
     position: np.ndarray            # the ego car's (3,)
     angles: np.ndarray              # roll, pitch, yaw
     vehicles: dict                  # id -> (position (3,), half size (3,))
+    mirrors: tuple = ()             # (name, (3,) in the ego frame) of each mirror
 
 
 def _pose(frame) -> _Pose:
     return _Pose(frame.t, np.array(frame.ego.position), np.array(frame.ego.orientation),
-                 {v.id: (np.array(v.position), np.array(v.dimension) / 2) for v in frame.vehicles})
+                 {v.id: (np.array(v.position), np.array(v.dimension) / 2) for v in frame.vehicles},
+                 tuple((name, np.array(at)) for name, at in frame.ego.mirrors))
+
+
+def _mdeg_up(radians: float) -> int:
+    return int(math.ceil(math.degrees(radians) * 1000 - 1e-9))
 
 
 def window_of(samples: list[GazeSample], labels: np.ndarray, previous: _Pose | None, current: _Pose) -> GazeWindow:
@@ -189,21 +218,28 @@ def window_of(samples: list[GazeSample], labels: np.ndarray, previous: _Pose | N
     if not runs:
         return GazeWindow(samples=len(samples))
     ids = sorted(current.vehicles)
-    segments, angles = [], []
+    segments, angles, mirror_angles, yaws = [], [], [], []
+    origins = np.array([s.origin for s in samples], dtype=float)
+    directions = np.array([s.direction for s in samples], dtype=float)
+    valid = np.linalg.norm(directions, axis=1) > 0
+    directions[~valid] = (1.0, 0.0, 0.0)
+    ego = np.array([s.frame == "ego" for s in samples])
+    # the ego pose at each sample's time, interpolated between the two frames
+    before = previous if previous is not None else current
+    f = fraction[:, None]
+    position = before.position + f * (current.position - before.position)
+    turn = (current.angles - before.angles + math.pi) % (2 * math.pi) - math.pi
+    r = rotations(before.angles + f * turn)
+    # the rays in the scene's frame (for the vehicles) and in the ego car's (mirrors, yaw)
+    scene_o, scene_d = origins.copy(), directions.copy()
+    ego_o, ego_d = origins.copy(), directions.copy()
+    if ego.any():
+        scene_o[ego] = position[ego] + np.einsum("nij,nj->ni", r[ego], origins[ego])
+        scene_d[ego] = np.einsum("nij,nj->ni", r[ego], directions[ego])
+    if (~ego).any():
+        ego_o[~ego] = np.einsum("nji,nj->ni", r[~ego], origins[~ego] - position[~ego])
+        ego_d[~ego] = np.einsum("nji,nj->ni", r[~ego], directions[~ego])
     if ids:
-        origins = np.array([s.origin for s in samples], dtype=float)
-        directions = np.array([s.direction for s in samples], dtype=float)
-        ego = np.array([s.frame == "ego" for s in samples])
-        if ego.any():   # the ego pose at each sample's time, interpolated between the two frames
-            before = previous if previous is not None else current
-            f = fraction[ego][:, None]
-            position = before.position + f * (current.position - before.position)
-            turn = (current.angles - before.angles + math.pi) % (2 * math.pi) - math.pi
-            rpy = before.angles + f * turn
-            for k, n in enumerate(np.flatnonzero(ego)):
-                r = rotation(*rpy[k])
-                origins[n] = position[k] + r @ origins[n]
-                directions[n] = r @ directions[n]
         centres = np.empty((len(samples), len(ids), 3))
         halves = np.empty((len(ids), 3))
         for m, vid in enumerate(ids):
@@ -211,16 +247,26 @@ def window_of(samples: list[GazeSample], labels: np.ndarray, previous: _Pose | N
             then = previous.vehicles[vid][0] if previous is not None and vid in previous.vehicles else now
             centres[:, m] = then + fraction[:, None] * (now - then)
             halves[m] = half
-        valid = np.linalg.norm(directions, axis=1) > 0
-        directions[~valid] = (1.0, 0.0, 0.0)
-        theta = angular_distances(origins, directions, centres, halves)
+        theta = angular_distances(scene_o, scene_d, centres, halves)
+    names = [name for name, _ in current.mirrors]
+    if names:
+        phi = point_angles(ego_o, ego_d, np.array([at for _, at in current.mirrors]))
+    yaw = np.degrees(np.arctan2(ego_d[:, 1], ego_d[:, 0]))
     for number, (label, i, j) in enumerate(runs, 1):
         segments.append((KINDS[label], int(math.floor((j - i + 1) * period * 1000 + 1e-9))))
         if ids:
             nearest = theta[i:j + 1].min(axis=0)
             for m, vid in enumerate(ids):
-                angles.append((number, vid, int(math.ceil(math.degrees(nearest[m]) * 1000 - 1e-9))))
-    return GazeWindow(tuple(segments), tuple(angles), len(samples))
+                angles.append((number, vid, _mdeg_up(nearest[m])))
+        if names:
+            nearest = phi[i:j + 1].min(axis=0)
+            for m, name in enumerate(names):
+                mirror_angles.append((number, name, _mdeg_up(nearest[m])))
+        # the median direction's yaw (of the unwrapped angles: a look behind does not jump by 360)
+        median = float(np.median(np.unwrap(np.radians(yaw[i:j + 1]))))
+        median = math.degrees(math.atan2(math.sin(median), math.cos(median)))
+        yaws.append((number, int(median * 1000)))    # toward 0: |yaw| >= a threshold stays exact
+    return GazeWindow(tuple(segments), tuple(angles), len(samples), tuple(mirror_angles), tuple(yaws))
 
 
 # ---------------------------------------------------------------------------

@@ -37,7 +37,8 @@ def main_file() -> Path:
 HOST_SHOW = [("at", 7), ("rel_long", 4), ("rel_lane", 4), ("rel_order", 4), ("gap_size", 4), ("gap_lane", 4),
              ("holds_at", 4), ("occurs_at", 3), ("possible", 3), ("divergence", 4), ("score", 3),
              ("attention_target", 2), ("relevant", 2), ("vehicle_status", 3), ("ego_lane_change", 5),
-             ("sense", 2), ("memory", 3), ("because", 4), ("detail", 6), ("sagat", 5), ("value_unit", 3)]
+             ("sense", 2), ("memory", 3), ("because", 4), ("detail", 6), ("sagat", 5), ("value_unit", 3),
+             ("gaze_target", 2)]
 _SHOWS = (ast.ASTType.ShowSignature, ast.ASTType.ShowTerm)
 
 # Rule files of the KB that the host grounds only when a consumer asks for their output (main.lp

@@ -6,10 +6,10 @@
 %         lane_change_task/2, candidate/3, possible/3, out_of_reach/3, lag_of/4,
 %         lead_of/4, reach/4, lower_bound/5, upper_bound/5 (tasks/lane_change.lp),
 %         sense/2, entity/2, vehicle/3, rel_lane/4, rel_long/4, left_of/2, lateral/2,
-%         ego/1.
+%         ego/1, checks_mirror/2, mirror_shows/3, blind_spot/3 (ec/mirrors.lp).
 % Output: because/4, detail/6, space_vehicle/4; the history fluents sensed_since(E) (world),
 %         last_lane_change(E) (world), last_fixation(E) (driver), last_look(L)
-%         (driver).
+%         (driver), last_mirror_check(M) (driver).
 %
 % An HMI that points the driver at a car must be able to say why, and a study
 % that sees L2 drop must see what the driver got wrong. Each divergence gets one
@@ -55,6 +55,13 @@ fluent_unit(last_look, ms).
 occurs_at(driver, look_at_lane(L), T) :- sense(E, T), lane_of(world, E, L, T).
 initiates(driver, look_at_lane(L), last_look(L), Ms, T) :- occurs_at(driver, look_at_lane(L), T), clock(T, Ms).
 
+%*! last_mirror_check(M)
+Driver fluent: when (ms) the driver last looked into mirror M (left, right, interior; a gaze stream's event check_mirror(M)).
+*%
+fluent_unit(last_mirror_check, ms).
+occurs_at(driver, check_mirror(M), T) :- checks_mirror(M, T).
+initiates(driver, check_mirror(M), last_mirror_check(M), Ms, T) :- occurs_at(driver, check_mirror(M), T), clock(T, Ms).
+
 % ---------------------------------------------------------------------------
 % Vehicles.
 
@@ -71,6 +78,23 @@ detail(unperceived_vehicle, E, never_fixated, since, ms(S), T) :-
     because(unperceived_vehicle, E, never_fixated, T), holds_at(world, sensed_since(E), S, T).
 detail(unperceived_vehicle, E, never_fixated, in_range_for, ms(Ms - S), T) :-
     because(unperceived_vehicle, E, never_fixated, T), holds_at(world, sensed_since(E), S, T), clock(T, Ms).
+
+% With a gaze stream, why it was not seen: it is in the blind spot (only a look
+% over the shoulder shows it), or in a mirror's view (the exterior mirror of
+% its side, else the interior one) and the driver never looked into that
+% mirror, or not since it was last checked (at ms(L): it was not in view then).
+because(unperceived_vehicle, E, in_blind_spot, T) :- divergence(unperceived_vehicle, E, _, T), blind_spot(_, E, T).
+in_exterior_mirror(E, T) :- divergence(unperceived_vehicle, E, _, T), mirror_shows(M, E, T), M != interior.
+mirror_of(E, M, T) :- divergence(unperceived_vehicle, E, _, T), mirror_shows(M, E, T), M != interior.
+mirror_of(E, interior, T) :- divergence(unperceived_vehicle, E, _, T), mirror_shows(interior, E, T),
+                             not in_exterior_mirror(E, T).
+because(unperceived_vehicle, E, mirror_never_checked, T) :- mirror_of(E, M, T), not holds_at(driver, last_mirror_check(M), _, T).
+because(unperceived_vehicle, E, mirror_unchecked, T) :- mirror_of(E, M, T), holds_at(driver, last_mirror_check(M), _, T).
+detail(unperceived_vehicle, E, mirror_never_checked, mirror, M, T) :- mirror_of(E, M, T),
+    not holds_at(driver, last_mirror_check(M), _, T).
+detail(unperceived_vehicle, E, mirror_unchecked, mirror, M, T) :- mirror_of(E, M, T), holds_at(driver, last_mirror_check(M), _, T).
+detail(unperceived_vehicle, E, mirror_unchecked, last_check, ms(L), T) :- mirror_of(E, M, T),
+    holds_at(driver, last_mirror_check(M), L, T).
 
 % forgotten_vehicle: last fixated at t, the retention time passed at t + retention_ms.
 because(forgotten_vehicle, E, retention_passed, T) :- divergence(forgotten_vehicle, E, _, T).

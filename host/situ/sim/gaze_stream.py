@@ -1,7 +1,8 @@
 """A gaze stream generator for tests: a tracker's samples (docs/FORMATS.md gaze sample records, in
 the ego car's frame) for a planned sequence of eye movements, with the events planted.
 
-The plan is a list of Fixate / Pursue / Blink items. Between two items the eye makes a saccade
+The plan is a list of Fixate / Pursue / Blink items (mirror_glance and shoulder_check make the
+Fixate of a look into a mirror and over the shoulder). Between two items the eye makes a saccade
 whose duration follows the main sequence (21 ms + 2.2 ms per degree: Carpenter 1988), with a
 smooth (minimum-jerk) position profile; its peak velocity (1.875 x mean) is far above any fixation
 threshold. A fixation holds a direction (or a vehicle: the gaze follows its centre, as the eye does
@@ -73,6 +74,26 @@ class Scene:
     def angles(self, target: str, t: float) -> tuple[float, float]:
         rel = np.array([np.interp(t, self.times, self.relative[target][:, i]) for i in range(3)])
         return (math.degrees(math.atan2(rel[1], rel[0])), math.degrees(math.atan2(rel[2], math.hypot(rel[0], rel[1]))))
+
+
+def mirror_direction(mirror: str, eye=EYE, mirrors=None) -> tuple[float, float]:
+    """(azimuth, elevation) in degrees from the eyes to a mirror's centre (situ.frame.DEFAULT_MIRRORS
+    unless `mirrors`, a {name: (x, y, z)} in the ego frame, says otherwise)."""
+    from ..frame import DEFAULT_MIRRORS
+    at = np.array((mirrors or dict(DEFAULT_MIRRORS))[mirror]) - np.array(eye)
+    return (math.degrees(math.atan2(at[1], at[0])), math.degrees(math.atan2(at[2], math.hypot(at[0], at[1]))))
+
+
+def mirror_glance(mirror: str, duration: float = 0.5, eye=EYE, mirrors=None) -> Fixate:
+    """A fixation on a mirror (interior, left, right): drivers' mirror glances last 0.5-1 s."""
+    azimuth, elevation = mirror_direction(mirror, eye, mirrors)
+    return Fixate(duration, azimuth, elevation)
+
+
+def shoulder_check(side: str, duration: float = 0.4, azimuth: float = 120.0) -> Fixate:
+    """A look over the shoulder to `side` (left, right): the gaze turned `azimuth` degrees from ahead
+    (head and eyes together; the blind spot is 90-150 degrees to the side from the driver's seat)."""
+    return Fixate(duration, azimuth if side == "left" else -azimuth, -5.0)
 
 
 def saccade_duration(amplitude_deg: float) -> float:

@@ -30,4 +30,5 @@ releases(world,r,1).
 % must: value_unit(last_fixation,ms,1)
 % must: value_unit(last_look,ms,1)
 % must: value_unit(sensed_since,ms,1)
+% must: value_unit(last_mirror_check,ms,1)
 % exact: value_unit/3
