@@ -405,8 +405,9 @@ def _behind_on_target_lane(frame) -> set[str]:
 def test_the_no_mirror_check_driver_misses_the_cars_behind_on_the_target_lane(gaze_rate):
     """Before changing to the left lane the attentive driver looks in the left mirror (or over the
     shoulder) and perceives the cars coming up behind on it; with --no-mirror-check the same driver
-    never does: those cars are unperceived (a divergence each) when the lane change starts, and L1
-    is lower. Which cars: those on the target lane 2-60 m behind the ego car at that moment."""
+    never does: those cars are unperceived (a divergence each, missed in L1's vehicle status) when the
+    lane change starts. Which cars: those on the target lane 2-60 m behind the ego car at that moment
+    (in the left mirror's view, and behind the blind spot's 6 m)."""
     results = {}
     for check in (True, False):
         records, log, out = mirror_drive(check, gaze_rate)
@@ -416,13 +417,15 @@ def test_the_no_mirror_check_driver_misses_the_cars_behind_on_the_target_lane(ga
         seen = set().union(*(a["awareness"]["fixated"] for a in out if a["t"] <= at["t"]))
         now = next(a for a in out if a["t"] == at["t"])
         unperceived = {d["element"] for d in now["awareness"]["divergences"] if d["kind"] == "unperceived_vehicle"}
-        results[check] = (log, behind, seen, unperceived, now["awareness"]["l1"])
-    log, behind, seen, unperceived, l1_checked = results[True]
+        status = {v: now["awareness"]["vehicle_status"].get(v) for v in behind}
+        results[check] = (log, behind, seen, unperceived, status)
+    log, behind, seen, unperceived, status = results[True]
     assert behind, "the scenario has cars coming up on the target lane"
     assert behind <= seen and not behind & unperceived
-    log, behind, seen, unperceived, l1_unchecked = results[False]
+    assert "missed" not in status.values(), status
+    log, behind, seen, unperceived, status = results[False]
     assert behind and not behind & seen and behind <= unperceived
-    assert l1_unchecked < l1_checked
+    assert set(status.values()) == {"missed"}, status     # their part of L1: not perceived
     # the unchecked lane change: no look in a mirror or over the shoulder, started when the
     # profile's patience ran out
     from situ.sim.gaze_model import MIRROR_CHECKS

@@ -433,9 +433,20 @@ class DriverModel:
 MIRROR_CHECKS = ("mirror_left", "mirror_rear", "mirror_right", "left_lane")
 
 # A tracker's view of the model (situ simulate --gaze-rate): the eyes and the mirrors in the ego
-# car's frame (x forward, y left, z up; metres), CONTRACT.md's defaults for a passenger car.
-EYE_EGO = (0.0, 0.35, 1.2)
-MIRRORS_EGO = {"mirror_left": (0.5, 1.0, 1.1), "mirror_right": (0.5, -1.0, 1.1), "mirror_rear": (0.7, 0.0, 1.3)}
+# car's frame (x forward from its centre, y left, z up; metres): the eyes where the KB puts them
+# (kb/ec/mirrors.lp driver_eye_x_cm = -30), the mirrors at their defaults (situ.frame.DEFAULT_MIRRORS,
+# a passenger car's: docs/FORMATS.md).
+EYE_EGO = (-0.3, 0.35, 1.2)
+_AOI_OF_MIRROR = {"left": "mirror_left", "right": "mirror_right", "interior": "mirror_rear"}
+
+
+def _mirrors_ego() -> dict[str, tuple[float, float, float]]:
+    from ..frame import DEFAULT_MIRRORS
+
+    return {_AOI_OF_MIRROR[name]: tuple(place) for name, place in DEFAULT_MIRRORS}
+
+
+MIRRORS_EGO = _mirrors_ego()
 
 
 def without_mirror_checks(profile: Profile) -> Profile:
