@@ -267,7 +267,8 @@ def _null_assessment() -> dict:
                                       {"kind": "wrong_lane", "element": "v3", "priority": 10, "because": [],
                                        "message": None}],
                       "attention_target": None, "fixated": [], "relevant": ["v1", "v3"],
-                      "vehicle_status": {"v1": "known", "v3": "wrong", "v9": "not_relevant"}},
+                      "vehicle_status": {"v1": "known", "v3": "wrong", "v9": "not_relevant"},
+                      "gaze_targets": ["mirror(left)", "v1"]},
         "sagat": [{"query": "where(v1)", "level": 1, "truth": "at(-1,ahead)", "predicted": None},
                   {"query": "where(v3)", "level": 1, "truth": None, "predicted": "at(-2,behind)|at(-1,behind)"}],
         "stale": True, "late": True,
@@ -287,7 +288,7 @@ def test_null_values_in_assessments():
     b = json.loads(json.dumps(a))
     b["world"]["ego_lane_change"] = b["driver"]["ego_lane_change"] = None
     b["awareness"] = {"levels": [], "divergences": [], "attention_target": None, "fixated": [], "relevant": [],
-                      "vehicle_status": {}}  # a KB that scores no level
+                      "vehicle_status": {}, "gaze_targets": []}  # a KB that scores no level
     for flavour, trip in _rosbags_trips():
         for x in (a, b):
             msg = rosmsg.assessment_to_msg(x, flavour)

@@ -602,7 +602,8 @@ def _view_to_msg(view: Mapping, flavour, path: str):
 
 
 #: The parts of an assessment's awareness that are not score levels (Awareness.to_dict order).
-AWARENESS_PARTS = ("levels", "divergences", "attention_target", "fixated", "relevant", "vehicle_status")
+AWARENESS_PARTS = ("levels", "divergences", "attention_target", "fixated", "relevant", "vehicle_status",
+                   "gaze_targets")
 
 
 def _json_text(value: Any, path: str) -> str:
@@ -682,6 +683,8 @@ def assessment_to_msg(assessment: Mapping, flavour, stamp_ns: int | None = None,
         divergences=divergences,
         attention_target=_opt_str(aw.get("attention_target"), "awareness.attention_target"),
         fixated=[_str(e, f"awareness.fixated[{i}]") for i, e in enumerate(aw.get("fixated", []))],
+        gaze_targets=[_str(e, f"awareness.gaze_targets[{i}]")
+                      for i, e in enumerate(_list(aw.get("gaze_targets", []), "awareness.gaze_targets"))],
         scores=[flavour.make(f"{PACKAGE}/Score", level=level, value=v) for level, v in scores.items()],
         relevant=[
             _str(e, f"awareness.relevant[{i}]")
@@ -821,6 +824,7 @@ def msg_to_assessment(msg) -> dict:
             "fixated": [str(e) for e in aw.fixated],
             "relevant": [str(e) for e in aw.relevant],
             "vehicle_status": {str(s.id): str(s.status) for s in aw.vehicle_status},
+            "gaze_targets": [str(e) for e in aw.gaze_targets],
         },
     }
     if len(msg.sagat):      # SAGAT answers only when asked for (situ run --sagat)

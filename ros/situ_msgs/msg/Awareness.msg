@@ -10,3 +10,5 @@ Score[] scores             # every level the KB scores (l1, l2, l3 and any other
                            # sorted by level; value NaN = null (the level does not apply in this frame)
 string[] relevant          # ids of the vehicles relevant to the ego car
 VehicleStatus[] vehicle_status   # per vehicle what the driver makes of it, sorted by id
+string[] gaze_targets       # what the driver's gaze landed on in this frame (the KB's gaze_target/2: a vehicle
+                           # id, a mirror, shoulder, ...; the report's gaze timeline), sorted
