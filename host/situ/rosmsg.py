@@ -47,7 +47,7 @@ PACKAGE = "situ_msgs"
 
 #: The message types, in dependency order (as in ros/situ_msgs/CMakeLists.txt).
 TYPE_NAMES = (
-    "Ego", "Automation", "Vehicle", "Gaze", "LaneEnd", "Road", "Scene",
+    "Ego", "Automation", "Vehicle", "Gaze", "LaneEnd", "Road", "Scene", "GazeSample",
     "Detail", "Cause", "Divergence", "Gap", "Relation", "Fluent", "Location", "LaneChange", "Position",
     "View", "Score", "VehicleStatus", "Awareness", "SagatQuery", "Assessment",
 )  # fmt: skip
@@ -55,6 +55,7 @@ TYPE_NAMES = (
 # rosbags type names (ROS 2 spelling, used by rosbags for both ROS versions)
 SCENE = f"{PACKAGE}/msg/Scene"
 ROAD = f"{PACKAGE}/msg/Road"
+GAZE_SAMPLE = f"{PACKAGE}/msg/GazeSample"
 ASSESSMENT = f"{PACKAGE}/msg/Assessment"
 STRING = "std_msgs/msg/String"
 
@@ -145,7 +146,7 @@ def genpy_classes() -> dict[str, type]:
     import genpy.dynamic
 
     classes: dict[str, type] = {}
-    for top in ("Scene", "Road", "Assessment"):
+    for top in ("Scene", "Road", "GazeSample", "Assessment"):
         text, _ = ros1_definition(f"{PACKAGE}/{top}")
         for name, cls in genpy.dynamic.generate_dynamic(f"{PACKAGE}/{top}", text).items():
             classes.setdefault(name, cls)
@@ -483,6 +484,34 @@ def road_to_record(msg) -> dict:
 
 
 # --------------------------------------------------------------------------------------------
+# gaze samples: records ↔ GazeSample
+
+
+def record_to_gaze_sample(record: Mapping, flavour, stamp_ns: int | None = None, frame_id: str = FRAME_ID):
+    """A gaze sample line ``{"gaze_sample": {...}}`` (docs/FORMATS.md) as a ``situ_msgs/GazeSample``;
+    ``stamp_ns`` defaults to ``t``. Only the types are checked (a NaN, a confidence of 0, a time
+    that goes back travel as they are: the receiver's situ.gaze judges them, as for a file)."""
+    g = _get(record, "gaze_sample", "")
+    t = _float(_get(g, "t", "gaze_sample"), "gaze_sample.t")
+    return flavour.make(
+        f"{PACKAGE}/GazeSample",
+        header=flavour.header(seconds_to_ns(t) if stamp_ns is None and math.isfinite(t) else (stamp_ns or 0),
+                              frame_id),
+        t=t,
+        frame=_str(_get(g, "frame", "gaze_sample"), "gaze_sample.frame"),
+        origin=flavour.floats(_vec3(_get(g, "origin", "gaze_sample"), "gaze_sample.origin")),
+        direction=flavour.floats(_vec3(_get(g, "direction", "gaze_sample"), "gaze_sample.direction")),
+        confidence=_float(_get(g, "confidence", "gaze_sample"), "gaze_sample.confidence"),
+    )
+
+
+def gaze_sample_to_record(msg) -> dict:
+    """A ``situ_msgs/GazeSample`` (either flavour) as a gaze sample line; converted, not validated."""
+    return {"gaze_sample": {"t": float(msg.t), "frame": str(msg.frame), "origin": _vec(msg.origin),
+                            "direction": _vec(msg.direction), "confidence": float(msg.confidence)}}
+
+
+# --------------------------------------------------------------------------------------------
 # assessments: dicts ↔ Assessment
 
 
@@ -573,7 +602,8 @@ def _view_to_msg(view: Mapping, flavour, path: str):
 
 
 #: The parts of an assessment's awareness that are not score levels (Awareness.to_dict order).
-AWARENESS_PARTS = ("levels", "divergences", "attention_target", "fixated", "relevant", "vehicle_status")
+AWARENESS_PARTS = ("levels", "divergences", "attention_target", "fixated", "relevant", "vehicle_status",
+                   "gaze_targets")
 
 
 def _json_text(value: Any, path: str) -> str:
@@ -653,6 +683,8 @@ def assessment_to_msg(assessment: Mapping, flavour, stamp_ns: int | None = None,
         divergences=divergences,
         attention_target=_opt_str(aw.get("attention_target"), "awareness.attention_target"),
         fixated=[_str(e, f"awareness.fixated[{i}]") for i, e in enumerate(aw.get("fixated", []))],
+        gaze_targets=[_str(e, f"awareness.gaze_targets[{i}]")
+                      for i, e in enumerate(_list(aw.get("gaze_targets", []), "awareness.gaze_targets"))],
         scores=[flavour.make(f"{PACKAGE}/Score", level=level, value=v) for level, v in scores.items()],
         relevant=[
             _str(e, f"awareness.relevant[{i}]")
@@ -792,6 +824,7 @@ def msg_to_assessment(msg) -> dict:
             "fixated": [str(e) for e in aw.fixated],
             "relevant": [str(e) for e in aw.relevant],
             "vehicle_status": {str(s.id): str(s.status) for s in aw.vehicle_status},
+            "gaze_targets": [str(e) for e in aw.gaze_targets],
         },
     }
     if len(msg.sagat):      # SAGAT answers only when asked for (situ run --sagat)
