@@ -56,6 +56,7 @@ def test_without_the_glance_the_car_behind_left_is_unseen_and_the_left_mirror_na
     assert d.kind == "unperceived_vehicle"
     causes = {c["kind"]: c for c in d.because}
     assert causes["mirror_never_checked"]["mirror"] == "left"
+    assert d.message == "Car b behind you on the left lane — you never checked the left mirror"
 
 
 def test_a_blind_spot_car_needs_the_shoulder_check():
@@ -66,6 +67,7 @@ def test_a_blind_spot_car_needs_the_shoulder_check():
     assert "b" in seen and "c" not in seen
     d = next(d for d in assessments[-1].awareness.divergences if d.element == "c")
     assert "in_blind_spot" in {c["kind"] for c in d.because}
+    assert d.message == "Car c on the left lane in your blind spot — look over your shoulder"
 
     with_check = [Fixate(0.4, 0.0, -2.0), mirror_glance("left", 0.6), Fixate(0.4, 0.0, -2.0),
                   shoulder_check("left", 0.5), Fixate(1.2, 0.0, -2.0)]
@@ -118,3 +120,13 @@ def test_mirrors_in_the_ego_record_are_parsed():
     record["ego"]["mirrors"] = {"right": [0.4, -1.1, 1.0]}
     mirrors = dict(parse_frame(record).ego.mirrors)
     assert mirrors["right"] == (0.4, -1.1, 1.0) and mirrors["left"] == (0.5, 1.0, 1.1)
+
+
+def test_the_german_messages_name_the_mirror_and_the_blind_spot():
+    from situ.messages import Messages
+    de = Messages("de")
+    assert de.render("unperceived_vehicle", "b", [{"kind": "mirror_never_checked", "mirror": "left", "type": "car",
+                                                    "position": "behind", "side": "left"}]) == \
+        "Pkw b hinter Ihnen auf der linken Spur — Sie haben nie in den linken Außenspiegel geschaut"
+    assert de.render("unperceived_vehicle", "c", [{"kind": "in_blind_spot", "type": "car", "side": "left"}]) == \
+        "Pkw c auf der linken Spur im toten Winkel — Schulterblick"
