@@ -366,3 +366,30 @@ def test_the_sagat_page_fits_a_1400_px_window(tmp_path):
                            probe.as_uri()], capture_output=True, text=True, timeout=120)
     title = re.search(r"<title>(\d+)</title>", done.stdout)
     assert title and int(title.group(1)) <= 1400, done.stdout[:300]
+
+
+def test_the_gaze_timeline_by_target():
+    frames = [{"t": 0.1, "awareness": {"gaze_targets": ["road"]}},
+              {"t": 0.2, "awareness": {"gaze_targets": ["mirror(left)", "road"]}},
+              {"t": 0.3, "awareness": {"gaze_targets": ["mirror(left)"]}},
+              {"t": 0.4, "awareness": {"gaze_targets": []}},
+              {"t": 0.5, "awareness": {"gaze_targets": ["v3", "shoulder(left)"]}}]
+    gaze = report.gaze_timeline(frames)
+    # a frame's targets cover the time since the previous frame (the first frame's: one step)
+    assert [(round(i["from"], 6), round(i["to"], 6), i["target"]) for i in gaze] == [
+        (0.0, 0.2, "road"), (0.1, 0.3, "mirror(left)"), (0.4, 0.5, "shoulder(left)"), (0.4, 0.5, "v3")]
+    assert report.gaze_row_names(gaze) == ["road", "mirror(left)", "shoulder(left)", "v3"]
+    assert report.gaze_timeline([{"t": 0.1, "awareness": {}}]) is None   # an output from before gaze_targets
+    many = [{"from": k, "to": k + 1, "target": f"c{k}"} for k in range(report.GAZE_VEHICLE_ROWS + 2)]
+    assert report.gaze_row_names(many)[-1] == report.OTHER_VEHICLES
+
+
+def test_the_levels_plot_has_the_gaze_strip(one_drive):
+    import matplotlib
+    assessments = report.read_assessments(one_drive)
+    assert any(a["awareness"]["gaze_targets"] for a in assessments)   # the vehicles looked at
+    fig = report.levels_figure(assessments, [], "drive")
+    labels = {t.get_text() for ax in fig.axes for t in ax.get_yticklabels()}
+    assert "driver looks at" in {ax.get_ylabel() for ax in fig.axes}
+    assert labels & {a for x in assessments for a in x["awareness"]["gaze_targets"]}
+    matplotlib.pyplot.close(fig)

@@ -178,8 +178,19 @@ def levels_figure(assessments: list[dict], rows: list[dict], title: str):
     names = list(dict.fromkeys(r["target"] for r in targets))
     shown = names[:ATTENTION_ROWS]
     rows_h = 0.32 * max(len(shown) + (len(names) > len(shown)), 1) + 0.35
-    fig, (ax, axd, axa) = plt.subplots(3, 1, figsize=(11, 4.8 + rows_h), sharex=True,
-                                       gridspec_kw={"height_ratios": [3, 1.3, rows_h], "hspace": 0.1})
+    gaze = gaze_timeline(assessments)
+    gaze_rows = gaze_row_names(gaze) if gaze is not None else []
+    gaze_h = 0.3 * max(len(gaze_rows), 1) + 0.35
+    if gaze is not None:
+        fig, (ax, axg, axd, axa) = plt.subplots(4, 1, figsize=(11, 4.8 + gaze_h + rows_h), sharex=True,
+                                                gridspec_kw={"height_ratios": [3, gaze_h, 1.3, rows_h],
+                                                             "hspace": 0.12})
+        _draw_gaze(axg, gaze, gaze_rows)
+        axes = (ax, axg, axd, axa)
+    else:   # an output without gaze_targets (written before situ had them): no gaze strip
+        fig, (ax, axd, axa) = plt.subplots(3, 1, figsize=(11, 4.8 + rows_h), sharex=True,
+                                           gridspec_kw={"height_ratios": [3, 1.3, rows_h], "hspace": 0.1})
+        axes = (ax, axd, axa)
     levels = sorted({level for a in assessments for level in sv.scores(a)})
     w = words()
     for level in levels:
@@ -211,7 +222,7 @@ def levels_figure(assessments: list[dict], rows: list[dict], title: str):
         kt = _key_times(row)
         for key, label, colour in KEY_EVENTS:
             if kt[key] is not None:
-                for a_ in (ax, axd, axa):
+                for a_ in axes:
                     a_.axvline(kt[key], color=colour, ls="--", lw=1.2)
                 marks.append((kt[key], label, colour))
         if kt["tor"] is not None:
@@ -225,6 +236,74 @@ def levels_figure(assessments: list[dict], rows: list[dict], title: str):
 
 
 ATTENTION_ROWS = 8   # the attention targets drawn each on a row of their own (the rest: "other")
+GAZE_VEHICLE_ROWS = 8   # the vehicles of the gaze timeline drawn each on a row (the rest: "other vehicles")
+
+# The gaze timeline's fixed targets (kb/ec/gaze_targets.lp gaze_target/2), in the order drawn, with
+# their words and colours; vehicles follow, by when they were first looked at.
+GAZE_PLACES = [("road", "road ahead", "#9e9e9e"),
+               ("mirror(interior)", "rear-view mirror", "#1f77b4"),
+               ("mirror(left)", "left mirror", "#1f77b4"),
+               ("mirror(right)", "right mirror", "#1f77b4"),
+               ("shoulder(left)", "shoulder left", "#9467bd"),
+               ("shoulder(right)", "shoulder right", "#9467bd")]
+GAZE_VEHICLE_COLOUR = "#2ca02c"
+OTHER_VEHICLES = "other vehicles"
+
+
+def gaze_timeline(assessments: list[dict]) -> list[dict] | None:
+    """Where the driver looked over the drive (the output's awareness.gaze_targets): intervals
+    {from, to, target}, a frame's targets covering the time since the previous frame (the first
+    frame's: a tenth of a second, or the next frame's step), consecutive frames merged. None when
+    the output has no gaze_targets (written by a situ without them)."""
+    if not any("gaze_targets" in (a.get("awareness") or {}) for a in assessments):
+        return None
+    ts = [float(a.get("t", 0.0)) for a in assessments]
+    first_step = (ts[1] - ts[0]) if len(ts) > 1 else 0.1
+    open_: dict[str, dict] = {}
+    out: list[dict] = []
+    for k, a in enumerate(assessments):
+        start = ts[k - 1] if k else ts[0] - first_step
+        now = set((a.get("awareness") or {}).get("gaze_targets") or [])
+        for target in list(open_):
+            if target not in now:
+                out.append(open_.pop(target))
+        for target in now:
+            if target in open_:
+                open_[target]["to"] = ts[k]
+            else:
+                open_[target] = {"from": start, "to": ts[k], "target": target}
+    out.extend(open_.values())
+    return sorted(out, key=lambda i: (i["from"], i["target"]))
+
+
+def gaze_row_names(gaze: list[dict]) -> list[str]:
+    """The rows of the gaze timeline: the fixed targets the driver looked at, in GAZE_PLACES'
+    order, then the vehicles by first look (beyond GAZE_VEHICLE_ROWS: one row "other vehicles")."""
+    seen = list(dict.fromkeys(i["target"] for i in gaze))
+    places = [p for p, _, _ in GAZE_PLACES if p in seen]
+    vehicles = [t for t in seen if t not in dict((p, 0) for p, _, _ in GAZE_PLACES)]
+    rows = places + vehicles[:GAZE_VEHICLE_ROWS]
+    if len(vehicles) > GAZE_VEHICLE_ROWS:
+        rows.append(OTHER_VEHICLES)
+    return rows
+
+
+def _draw_gaze(ax, gaze: list[dict], rows: list[str]) -> None:
+    """The gaze timeline: a row per target (road ahead, each mirror, the shoulder, each vehicle), a
+    bar where the driver looked at it."""
+    words_of = {p: (w, c) for p, w, c in GAZE_PLACES}
+    for i in gaze:
+        target = i["target"] if i["target"] in rows else OTHER_VEHICLES
+        y = rows.index(target)
+        colour = words_of.get(target, ("", GAZE_VEHICLE_COLOUR))[1]
+        ax.broken_barh([(i["from"], max(i["to"] - i["from"], 1e-3))], (y - 0.35, 0.7), facecolors=colour,
+                       edgecolors="none")
+    ax.set_yticks(range(len(rows)), [words_of.get(r, (r,))[0] for r in rows], fontsize=8)
+    ax.set_ylim(len(rows) - 0.5 if rows else 0.5, -0.5)
+    ax.set_ylabel("driver looks at", fontsize=8)
+    if not gaze:
+        ax.set_yticks([])
+        ax.text(0.5, 0.5, "no gaze on any target", transform=ax.transAxes, ha="center", va="center", color="#777")
 
 
 def element_words(element: str | None) -> str:
@@ -847,8 +926,9 @@ def _drive_section(drive: dict, records: list[dict] | None = None, on_map: dict 
         parts.append('<div class="kv">' + "".join(
             f"<span>{html.escape(k)}: <b>{_cell(v)}</b> {u}</span>" for k, v, u in kv if _cell(v) != "") + "</div>")
     parts.append(f"<figure>{_img(plot_levels(assessments, rows, f'{name}: awareness over time'), f'{name} levels')}"
-                 f"<figcaption>{html.escape(_levels_caption(assessments))} Below: the divergences per frame by "
-                 "kind, and what the HMI pointed at (the attention target). Shaded: the window TOR → lane "
+                 f"<figcaption>{html.escape(_levels_caption(assessments))} Below: where the driver looked "
+                 "(road ahead, each mirror, over the shoulder, each vehicle; from a gaze stream, else the vehicles "
+                 "looked at), the divergences per frame by kind, and what the HMI pointed at (the attention target). Shaded: the window TOR → lane "
                  "change.</figcaption></figure>")
     parts.append(f"<h4>What the HMI would show</h4>{_timeline_html(assessments)}")
     for row in rows:
