@@ -8,7 +8,8 @@
 % l3 in; 2 is three lanes left, l4 out), at most mirror_range_cm back (l5:
 % 10000 in, l6: 10001 out).
 % Right: -3 (one lane right) likewise: r1 600 in, r2 599 out (blind spot right);
-% -4 two lanes right: r3 in; -5 three lanes right: r4 out. The own lane at the
+% -4 two lanes right: r3 in; -5 three lanes right: r4 out; r5 10000 back in,
+% r6 10001 out; r9 1 cm ahead of the eyes is in no blind spot. The own lane at the
 % eyes (h0: 0 behind) is in no mirror; b0 on -1 at the eyes (0 behind) and r0 on
 % -3 at the eyes are in the blind spot, b9 on -1 1 cm ahead of the eyes is not.
 now(1). step(0,1). clock(0,900). clock(1,1000).
@@ -20,6 +21,7 @@ sensed("n1",-1,7970,0,0,1). sensed("n2",-3,7971,0,0,1).
 sensed("l1",-1,9370,0,0,1). sensed("l2",-1,9371,0,0,1). sensed("l3",1,5000,0,0,1). sensed("l4",2,5000,0,0,1).
 sensed("l5",-1,-30,0,0,1). sensed("l6",-1,-31,0,0,1).
 sensed("r1",-3,9370,0,0,1). sensed("r2",-3,9371,0,0,1). sensed("r3",-4,5000,0,0,1). sensed("r4",-5,5000,0,0,1).
+sensed("h0",-2,9970,0,0,1). sensed("r5",-3,-30,0,0,1). sensed("r6",-3,-31,0,0,1). sensed("r9",-3,9971,0,0,1).
 sensed("b0",-1,9970,0,0,1). sensed("r0",-3,9970,0,0,1). sensed("b9",-1,9971,0,0,1).
 gaze_stream(1).
 % must: mirror_shows(interior,"h1",1)
@@ -33,6 +35,8 @@ gaze_stream(1).
 % must: mirror_shows(right,"r1",1)
 % must: mirror_shows(right,"r3",1)
 % must: mirror_shows(right,"n2",1)
+% must: mirror_shows(right,"r5",1)
+% must: mirror_shows(interior,"r5",1)
 % exact: mirror_shows/3
 % must: blind_spot(left,"l2",1)
 % must: blind_spot(left,"b0",1)
