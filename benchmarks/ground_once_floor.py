@@ -50,7 +50,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from staged_floor import frames_facts  # noqa: E402
 from situ.reasoner import BASE_ARGS, Reasoner  # noqa: E402
-from situ.stages import _DIRECTIVES, head_and_body  # noqa: E402
+from situ.stages import _DIRECTIVES, head_and_body, needed  # noqa: E402
 
 NOWHERE = ast.Location(ast.Position("<bench>", 1, 1), ast.Position("<bench>", 1, 1))
 ALL = object()       # ground_solve(keep_atoms=ALL): every atom of the model
@@ -58,43 +58,25 @@ NUMERIC_AGGREGATES = {ast.AggregateFunction.Sum, ast.AggregateFunction.SumPlus,
                       ast.AggregateFunction.Min, ast.AggregateFunction.Max}
 
 
+NUMERIC_NODES = {ast.ASTType.BinaryOperation, ast.ASTType.UnaryOperation, ast.ASTType.Interval,
+                 ast.ASTType.Comparison, ast.ASTType.TheoryAtom}
+AGGREGATES = {ast.ASTType.BodyAggregate, ast.ASTType.HeadAggregate}
+
+
+def nodes(node):
+    """Every AST node under `node`, itself included."""
+    yield node
+    for key in node.child_keys:
+        child = getattr(node, key)
+        for c in (child if isinstance(child, ast.ASTSequence) else [child]):
+            if isinstance(c, ast.AST):
+                yield from nodes(c)
+
+
 def computes_with_numbers(statement) -> bool:
     """Arithmetic, a comparison, a #sum/#min/#max aggregate or a theory atom anywhere in it."""
-    found = []
-
-    class Visit(ast.Transformer):
-        def visit_BinaryOperation(self, node):
-            found.append(node)
-            return node
-
-        def visit_UnaryOperation(self, node):
-            found.append(node)
-            return node
-
-        def visit_Interval(self, node):
-            found.append(node)
-            return node
-
-        def visit_Comparison(self, node):
-            found.append(node)
-            return node
-
-        def visit_TheoryAtom(self, node):
-            found.append(node)
-            return node
-
-        def visit_BodyAggregate(self, node):
-            if node.function in NUMERIC_AGGREGATES:
-                found.append(node)
-            return node.update(**self.visit_children(node))
-
-        def visit_HeadAggregate(self, node):
-            if node.function in NUMERIC_AGGREGATES:
-                found.append(node)
-            return node.update(**self.visit_children(node))
-
-    Visit()(statement)
-    return bool(found)
+    return any(n.ast_type in NUMERIC_NODES or (n.ast_type in AGGREGATES and n.function in NUMERIC_AGGREGATES)
+               for n in nodes(statement))
 
 
 def split(statements):
@@ -105,16 +87,7 @@ def split(statements):
     parts = [head_and_body(s) for s in rules]
     # the domain heuristic and optimisation steer the choices of the lane-change projection (numeric)
     steer = (ast.ASTType.Heuristic, ast.ASTType.Minimize)
-    per_frame = {i for i, s in enumerate(rules) if computes_with_numbers(s) or s.ast_type in steer}
-    needs = set().union(*(parts[i][1] for i in per_frame))
-    grown = True
-    while grown:
-        grown = False
-        for i, (derives, reads) in enumerate(parts):
-            if i not in per_frame and derives & needs:
-                per_frame.add(i)
-                needs |= reads
-                grown = True
+    per_frame = needed(parts, (), (i for i, s in enumerate(rules) if computes_with_numbers(s) or s.ast_type in steer))
     direct = [s for s in rules if computes_with_numbers(s)]
     p = [rules[i] for i in sorted(per_frame)]
     g = [rules[i] for i in range(len(rules)) if i not in per_frame]

@@ -129,10 +129,7 @@ class GazeFrame(dict):
 
 def rotation(roll: float, pitch: float, yaw: float) -> np.ndarray:
     """The rotation of a body with these angles (radians): R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    cr, sr, cp, sp, cy, sy = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch), math.cos(yaw), math.sin(yaw)
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
+    return rotations(np.array([[roll, pitch, yaw]], dtype=float))[0]
 
 
 def angular_distances(origins: np.ndarray, directions: np.ndarray, centres: np.ndarray,
@@ -159,7 +156,7 @@ def angular_distances(origins: np.ndarray, directions: np.ndarray, centres: np.n
 
 
 def rotations(rpy: np.ndarray) -> np.ndarray:
-    """(N,3,3): the rotation of each row of roll, pitch, yaw (radians), as rotation()."""
+    """(N,3,3): the rotation of each row of roll, pitch, yaw (radians): R = Rz(yaw) Ry(pitch) Rx(roll)."""
     cr, sr = np.cos(rpy[:, 0]), np.sin(rpy[:, 0])
     cp, sp = np.cos(rpy[:, 1]), np.sin(rpy[:, 1])
     cy, sy = np.cos(rpy[:, 2]), np.sin(rpy[:, 2])

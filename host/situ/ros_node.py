@@ -237,13 +237,17 @@ class DriveCounter:
         return self.drive
 
 
-def _sample_time(record: Any) -> float | None:
-    """A gaze sample line's t, when it is a finite number (else None: the stream names the sample)."""
-    g = record.get("gaze_sample") if isinstance(record, dict) else None
-    t = g.get("t") if isinstance(g, dict) else None
+def _finite_time(t: Any) -> float | None:
+    """t as a float when it is a finite number (else None: the pipeline or the stream names it)."""
     if isinstance(t, (int, float)) and not isinstance(t, bool) and math.isfinite(t):
         return float(t)
     return None
+
+
+def _sample_time(record: Any) -> float | None:
+    """A gaze sample line's t, when it is a finite number (else None: the stream names the sample)."""
+    g = record.get("gaze_sample") if isinstance(record, dict) else None
+    return _finite_time(g.get("t") if isinstance(g, dict) else None)
 
 
 class DriveState:
@@ -354,11 +358,11 @@ class DriveState:
     def _with_gaze(self, record: dict, index: int):
         """The frame record with the gaze samples up to its time merged in (a GazeFrame once the
         drive has samples); the bad samples are logged and counted."""
-        t = record.get("t")
-        if not isinstance(t, (int, float)) or isinstance(t, bool) or not math.isfinite(t):
+        t = _finite_time(record.get("t"))
+        if t is None:
             return record
         out = []
-        for sample in self._take_gaze(float(t)):
+        for sample in self._take_gaze(t):
             out += self.gaze_stream.push(sample)
         out += self.gaze_stream.push(record, index)
         from situ.frame import SkippedRecord

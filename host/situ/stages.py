@@ -75,18 +75,28 @@ def head_and_body(statement) -> tuple[set, set]:
     return set(), set()                 # #const, #defined, #theory, #program, #show p/n: in both stages
 
 
-def split(statements: Sequence[ast.AST], carried: Iterable[tuple[str, int]] = CARRIED):
-    """(carry stage, output stage, the predicates the carry stage derives); directives in both."""
-    parts = [head_and_body(s) for s in statements]
-    need, carry = set(carried), set()
+def needed(parts: Sequence[tuple[set, set]], need: Iterable[tuple[str, int]], chosen: Iterable[int] = ()) -> set[int]:
+    """The statements (indices of `parts`, each head_and_body's pair) that the predicates `need` and
+    the statements `chosen` rest on: `chosen`, every statement deriving a predicate needed, and so on
+    through what those read."""
+    need, chosen = set(need), set(chosen)
+    for i in chosen:
+        need |= parts[i][1]
     grown = True
     while grown:
         grown = False
         for i, (derives, reads) in enumerate(parts):
-            if i not in carry and derives & need:
-                carry.add(i)
+            if i not in chosen and derives & need:
+                chosen.add(i)
                 need |= reads
                 grown = True
+    return chosen
+
+
+def split(statements: Sequence[ast.AST], carried: Iterable[tuple[str, int]] = CARRIED):
+    """(carry stage, output stage, the predicates the carry stage derives); directives in both."""
+    parts = [head_and_body(s) for s in statements]
+    carry = needed(parts, carried)
     derived = set().union(*(parts[i][0] for i in carry))
     carry_stage, output_stage = [], []
     for i, s in enumerate(statements):
