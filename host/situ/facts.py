@@ -210,7 +210,6 @@ SENSED = Function("sensed")
 PREDICTED = Function("predicted")
 LEFT = Function("left")
 RIGHT = Function("right")
-AGAINST_REFERENCE_LINE = Function("against_reference_line")
 
 
 class Symbols:
@@ -263,23 +262,43 @@ class MemoryRow:
     width: float
 
 
+class Facts(list):
+    """A frame's input facts (clingo symbols), and the predicates they hold (`signatures`, each
+    (name, arity)): the reasoner leaves out of the frame's program the statements that need an
+    input predicate the frame has no fact of (stages.Inputs)."""
+
+    __slots__ = ("signatures",)
+
+    def __init__(self):
+        super().__init__()
+        self.signatures: set[tuple[str, int]] = set()
+
+    def put(self, name: str, arguments: list) -> None:
+        self.append(Function(name, arguments))
+        self.signatures.add((name, len(arguments)))
+
+
 def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
                   memory: Sequence[MemoryRow], fixations: dict[str, tuple[float, float | None]],
                   carried: Sequence[Sequence[clingo.Symbol]], cache: Symbols,
-                  previous_t: float | None = None) -> list[clingo.Symbol]:
+                  previous_t: float | None = None) -> "Facts":
     """All input facts of one frame. `fixations` maps vehicle id -> (probability, ms or None);
     `carried` are the (view, fluent, value) of the holds_at/4 atoms of the previous frame's model;
     `previous_t` is the previous frame's time (s)."""
     S = cache.string
     N = cache.number
     T = N(t)
-    out: list[clingo.Symbol] = [Function("now", [T]), Function("clock", [T, Number(ms(frame.t))])]
+    out = Facts()
+    put = out.put
+    put("now", [T])
+    put("clock", [T, Number(ms(frame.t))])
     if previous is not None:
-        out.append(Function("step", [N(previous), T]))
+        put("step", [N(previous), T])
         if previous_t is not None:
-            out.append(Function("clock", [N(previous), Number(ms(previous_t))]))
+            put("clock", [N(previous), Number(ms(previous_t))])
         # holds_at(W,F,V,P) of the previous solve -> was(W,F,V,T)
-        out.extend(Function("was", [w, f, v, T]) for w, f, v in carried)
+        for w, f, v in carried:
+            put("was", [w, f, v, T])
 
     ego = frame.ego
     lanes = set(road.lanes) if road is not None and road.lanes is not None else None
@@ -288,81 +307,80 @@ def frame_symbols(frame: Frame, road: Road | None, t: int, previous: int | None,
 
     def add_entity(eid, etype, length, width):
         sid = S(eid)
-        out.append(Function("entity", [sid, S(etype)]))
-        out.append(Function("dimension", [sid, N(cm(length)), N(cm(width))]))
+        put("entity", [sid, S(etype)])
+        put("dimension", [sid, N(cm(length)), N(cm(width))])
         return sid
 
     sid = add_entity(ego.id, ego.type, ego.dimension[0], ego.dimension[1])
-    out.append(Function("ego", [sid]))
+    put("ego", [sid])
     x = cm(ego.position[0])
-    out.append(Function("sensed", [sid, N(ego.current_lane), Number(x), N(cm(ego.position[1])),
-                                   N(cm(ego.velocities[0])), T]))
+    put("sensed", [sid, N(ego.current_lane), Number(x), N(cm(ego.position[1])), N(cm(ego.velocities[0])), T])
     rows.setdefault(ego.current_lane, []).append((x, 0, ego.id, cache.row(ego.id, False)))
 
     for v in frame.vehicles:
         sid = add_entity(v.id, v.type, v.dimension[0], v.dimension[1])
         x = cm(v.position[0])
-        out.append(Function("sensed", [sid, N(v.lane), Number(x), N(cm(v.position[1])), N(cm(v.velocities[0])), T]))
+        put("sensed", [sid, N(v.lane), Number(x), N(cm(v.position[1])), N(cm(v.velocities[0])), T])
         rows.setdefault(v.lane, []).append((x, 0, v.id, cache.row(v.id, False)))
         used.add(v.lane)
         fix = fixations.get(v.id)
         if fix is not None:
-            out.append(Function("fixation", [sid, Number(ppm(fix[0])), T]))
+            put("fixation", [sid, Number(ppm(fix[0])), T])
             if fix[1] is not None:
-                out.append(Function("fixation_time", [sid, Number(ms_down(fix[1])), T]))
+                put("fixation_time", [sid, Number(ms_down(fix[1])), T])
 
     window = frame.gaze_window
     if window is not None:   # a gaze stream's fixations and pursuits since the previous frame (situ.gaze)
         for number, (kind, duration) in enumerate(window.segments, 1):
-            out.append(Function("gaze_segment", [N(number), Function(kind), Number(duration), T]))
-        out.append(Function("gaze_stream", [T]))
+            put("gaze_segment", [N(number), Function(kind), Number(duration), T])
+        put("gaze_stream", [T])
         for number, vid, mdeg in window.angles:
-            out.append(Function("gaze_angle", [N(number), S(vid), Number(mdeg), T]))
+            put("gaze_angle", [N(number), S(vid), Number(mdeg), T])
         for number, name, mdeg in window.mirrors:
-            out.append(Function("gaze_mirror_angle", [N(number), Function(name), Number(mdeg), T]))
+            put("gaze_mirror_angle", [N(number), Function(name), Number(mdeg), T])
         for number, mdeg in window.yaws:
-            out.append(Function("gaze_yaw", [N(number), Number(mdeg), T]))
+            put("gaze_yaw", [N(number), Number(mdeg), T])
 
     present = {v.id for v in frame.vehicles}
     for m in memory:
         sid = S(m.id)
         if m.id not in present:
-            out.append(Function("entity", [sid, S(m.type)]))
-            out.append(Function("dimension", [sid, N(cm(m.length)), N(cm(m.width))]))
+            put("entity", [sid, S(m.type)])
+            put("dimension", [sid, N(cm(m.length)), N(cm(m.width))])
         x = cm(m.x)
-        out.append(Function("predicted", [sid, N(m.lane), Number(x), N(cm(m.y)), N(cm(m.vx)), T]))
+        put("predicted", [sid, N(m.lane), Number(x), N(cm(m.y)), N(cm(m.vx)), T])
         rows.setdefault(m.lane, []).append((x, 1, m.id, cache.row(m.id, True)))
         used.add(m.lane)
 
     if lanes is None and road is not None:   # a lane that ends is a lane, used or not
         used.update(end.lane for end in road.lane_ends)
     for lane in sorted(lanes if lanes is not None else used):
-        out.append(Function("lane", [N(lane)]))
+        put("lane", [N(lane)])
     if road is not None:
         for end in road.lane_ends:
-            out.append(Function("lane_end", [N(end.lane), Number(cm(end.x))]))
+            put("lane_end", [N(end.lane), Number(cm(end.x))])
         if road.against_reference_line:   # the KB orders the lanes mirrored (domain/lanes.lp)
-            out.append(AGAINST_REFERENCE_LINE)
+            put("against_reference_line", [])
 
     # The candidate rows of each lane in station order (ties: sensed first, then by id).
     for lane, lane_rows in rows.items():
         lane_rows.sort(key=lambda r: (r[0], r[1], r[2]))
         L = N(lane)
-        out.append(Function("row_first", [L, lane_rows[0][3], T]))
+        put("row_first", [L, lane_rows[0][3], T])
         for (_, _, _, a), (_, _, _, b) in zip(lane_rows, lane_rows[1:]):
-            out.append(Function("row_next", [L, a, b, T]))
+            put("row_next", [L, a, b, T])
 
     a = frame.automation
-    out.append(Function("automation_state", [boolean(a.ego_automation_state), T]))
-    out.append(Function("takeover_request", [boolean(a.takeover_request), T]))
-    out.append(Function("time_until_odd_boundary", [Number(ms(a.time_until_odd_boundary)), T]))
-    out.append(Function("criticality_level", [N(a.criticality_level), T]))
+    put("automation_state", [boolean(a.ego_automation_state), T])
+    put("takeover_request", [boolean(a.takeover_request), T])
+    put("time_until_odd_boundary", [Number(ms(a.time_until_odd_boundary)), T])
+    put("criticality_level", [N(a.criticality_level), T])
     if a.takeover_reason:
-        out.append(Function("takeover_reason", [S(a.takeover_reason), T]))
+        put("takeover_reason", [S(a.takeover_reason), T])
     # Without an audio channel in the input the chime is unknown: no audio/2 (the KB decides).
     if frame.audio_signal is not None:
-        out.append(Function("audio", [boolean(frame.audio_signal), T]))
-    out.append(Function("indicator", [LEFT, boolean(ego.indicator_left), T]))
-    out.append(Function("indicator", [RIGHT, boolean(ego.indicator_right), T]))
-    out.append(Function("speed_limit", [N(int(round(ego.current_speed_limit))), T]))
+        put("audio", [boolean(frame.audio_signal), T])
+    put("indicator", [LEFT, boolean(ego.indicator_left), T])
+    put("indicator", [RIGHT, boolean(ego.indicator_right), T])
+    put("speed_limit", [N(int(round(ego.current_speed_limit))), T])
     return out

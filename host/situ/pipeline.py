@@ -111,7 +111,7 @@ class Assessor:
         before = (self.previous_frame, self.carried, self.previous_t)
         self.previous_frame, self.previous_t = frame.index, frame.t
         t1 = time.perf_counter()
-        loaded = self.reasoner.load(carry_only=True)
+        loaded = self.reasoner.load(carry_only=True, like=facts)
         box: dict = {}
 
         def carry() -> None:
@@ -267,7 +267,8 @@ class Assessor:
             def start_drain():   # the previous frame drains while this one grounds
                 if queued is not None:
                     started.append(worker.submit(finish, queued))
-                started.append(worker.submit(self.reasoner.load))
+                # for the predicates of this frame's facts: the next frame's are mostly the same
+                started.append(worker.submit(self.reasoner.load, like=self.facts))
 
             records = iter(records)
             try:

@@ -5,7 +5,9 @@ Each frame gets a fresh clingo.Control (about 0.1 ms): the KB's statements
 backend as symbols, the program is grounded and solved once. The KB is split along
 the carried state (stages.py): a carry-only solve (carry_only=True) grounds the
 carry stage alone, what the next frame needs; a frame's output stage may be given
-as the statements that can fire (Staged.firing, decided from a carry stage's atoms). A pipelined host
+as the statements that can fire (Staged.firing, decided from a carry stage's atoms). Statements
+that need an input predicate the frame has no fact of are left out of its Control (stages.Inputs,
+from the predicates facts.Facts records). A pipelined host
 (Assessor.stream) loads the next frame's Control and frees the last one on another
 thread while a frame grounds (`load`, `Model.release`). The domain
 heuristic makes the first model hold every possible lane change (each has its
@@ -25,7 +27,7 @@ from clingodl import ClingoDLTheory
 from clingo import ast
 
 from .kb import HOST_SHOW, host_statements
-from .stages import PROBE, Staged
+from .stages import PROBE, Inputs, Staged
 
 BASE_ARGS = ["--heuristic=Domain", "--opt-mode=ignore", "--warn=none", "--models=1"]
 
@@ -69,6 +71,7 @@ class Loaded:
         self.control = clingo.Control(args)
         self.theory.register(self.control)
         self.carry_only = carry_only
+        self.staged = staged
         with ast.ProgramBuilder(self.control) as builder:
             add = builder.add
             for statement in staged.carry:
@@ -88,14 +91,34 @@ class Reasoner:
                  statistics: bool = False, sagat: bool = False):
         self.args = BASE_ARGS + list(clingo_args)
         self.statements = statements if statements is not None else host_statements(sagat)
-        self.staged = Staged(self.statements)
+        self.staged = Staged(self.statements)     # every statement: facts without their predicates
+        self.inputs = Inputs(self.statements)
+        self._staged = {tuple(range(len(self.statements))): self.staged}
         self.statistics = statistics
 
-    def load(self, carry_only: bool = False, output: Sequence[int] | None = None) -> Loaded:
+    def staged_for(self, facts) -> Staged:
+        """The program for a frame's facts: the statements that can fire on the input predicates
+        they hold (facts.Facts.signatures; a plain list of facts: every statement), split in two
+        stages. Made once per set of predicates."""
+        present = getattr(facts, "signatures", None)
+        if present is None:
+            return self.staged
+        kept = self.inputs.kept(present)
+        staged = self._staged.get(kept)
+        if staged is None:
+            staged = Staged([self.statements[i] for i in kept], kept)
+            if len(self._staged) > 64:        # a drive has a handful of sets; a long run no more
+                self._staged.clear()
+            self._staged[kept] = staged
+        return staged
+
+    def load(self, carry_only: bool = False, output: Sequence[int] | None = None, like=None) -> Loaded:
         """A Control with the KB, for one frame (solve(loaded=...)); thread-safe, so it can be
         made ahead, while another frame grounds. carry_only: the carry stage alone; output: the
-        output stage's statements to ground (indices of Staged.output; None: all)."""
-        return Loaded(self.args, self.staged, carry_only, output)
+        output stage's statements to ground (indices of Staged.output; None: all); like: facts
+        whose input predicates decide which statements are left out (staged_for; None: none is).
+        A frame whose facts hold a predicate that `like`'s do not gets a Control of its own."""
+        return Loaded(self.args, self.staged_for(like), carry_only, output)
 
     def solve(self, facts: Sequence[clingo.Symbol], budget_s: float | None = None,
               loaded: Loaded | None = None, keep: bool = False, carry_only: bool = False,
@@ -106,10 +129,15 @@ class Reasoner:
         want_firing, the model's `firing` lists the output statements that can fire then. output:
         the output statements to ground (Staged.firing of the frame's carry stage; None: all)."""
         t0 = time.perf_counter()
-        if loaded is None:        # loaded now: its time counts against the budget
-            loaded = self.load(carry_only, output)
-        elif loaded.carry_only and not carry_only:
+        staged = self.staged_for(facts)
+        if loaded is not None and loaded.carry_only and not carry_only:
             raise ValueError("a carry-only Control cannot ground the output stage")
+        if loaded is not None and loaded.staged is not staged and not (
+                output is None and not carry_only and staged.kept <= loaded.staged.kept):
+            loaded = None         # loaded for other predicates (and not a whole program that covers these)
+        if loaded is None:        # loaded now: its time counts against the budget
+            loaded = Loaded(self.args, staged, carry_only, output)
+        staged = loaded.staged
         load_s = loaded.seconds
         theory, ctl = loaded.theory, loaded.control
         del loaded
@@ -126,7 +154,7 @@ class Reasoner:
         model, extract = _solve(ctl, theory, None if budget_s is None else budget_s - (time.perf_counter() - t0))
         t3 = time.perf_counter()
         if carry_only and want_firing:
-            model.firing = self.staged.firing({j.number for (j,) in model.get(PROBE)})
+            model.firing = staged.firing({j.number for (j,) in model.get(PROBE)})
         # "extract": copying the model's symbols out (inside the solve call, but host work)
         # "load": a fresh Control with the KB's statements (gringo's non-ground program);
         # "facts": the frame's facts through the backend
@@ -158,7 +186,7 @@ class Reasoner:
         theory.prepare(ctl)
         t2 = time.perf_counter()
         model, extract = _solve(ctl, theory, None)
-        model.firing = self.staged.firing({j.number for (j,) in model.get(PROBE)})
+        model.firing = loaded.staged.firing({j.number for (j,) in model.get(PROBE)})
         model.timings = {"load": loaded.seconds, "facts": t1 - t0, "ground": t2 - t1,
                          "solve": time.perf_counter() - t2 - extract, "extract": extract, "free": 0.0}
         return model
@@ -171,7 +199,7 @@ class Reasoner:
         theory, ctl = loaded.theory, loaded.control
         with ast.ProgramBuilder(ctl) as builder:
             builder.add(_OUTPUT_PART)
-            self.staged.add_output(builder.add, firing)
+            loaded.staged.add_output(builder.add, firing)
         ctl.ground([(_OUTPUT_PART.name, [])])
         theory.prepare(ctl)
         t1 = time.perf_counter()

@@ -17,6 +17,10 @@ output stage can fire only if each of its positive body atoms has a probe that f
 predicate that another statement that can fire derives; the others are left out, which leaves the
 ground program as it is (gringo would ground nothing for them). E.g. before any lane-change task
 (no holds_at(W,curr_task(change_lane),true,T)) the lane-change projection is not ground.
+
+Before either stage, a frame's program leaves out what its input facts cannot make fire at all
+(Inputs): the statements that need an input predicate the frame has no fact of, e.g. the gaze
+stream's rules on a drive without one.
 """
 
 from __future__ import annotations
@@ -149,11 +153,58 @@ def _ground_value(term) -> clingo.Symbol | None:
     return None
 
 
-class Staged:
-    """The host's program in two stages: the carry stage's statements (with the directives), the
-    output stage's, and the probes that tell which output statements can fire on a frame."""
+class Inputs:
+    """What of the KB a frame's input facts can make fire, decided by which input predicates they
+    hold at all. An input predicate is one the KB reads and no statement derives (sensed/6,
+    gaze_segment/4, ...). A statement with a plain positive body atom over an input predicate that
+    has no fact in the frame, or over a predicate that only such statements derive, grounds to
+    nothing: it is left out of the frame's program, which leaves the ground program as it is and
+    saves gringo its fixed cost per statement (e.g. the gaze stream's rules on a drive without one).
+    A frame without the host's record of its predicates (a plain list of facts) gets every statement."""
 
     def __init__(self, statements: Sequence[ast.AST]):
+        self.statements = tuple(statements)
+        parts = [head_and_body(s) for s in self.statements]
+        derived = set().union(*(d for d, _ in parts))
+        self.always: set = set()          # predicates a directive makes possible (#external)
+        for s in self.statements:
+            if s.ast_type == ast.ASTType.External:
+                self.always |= signatures(s.atom)
+        self.derives = [d for d, _ in parts]
+        self.needs = [{sig for sig, _ in positive_patterns(s)} for s in self.statements]
+        self.inputs = frozenset(set().union(*self.needs) - derived - self.always)
+        self._kept: dict[frozenset, tuple[int, ...]] = {}
+
+    def kept(self, present: Iterable[tuple[str, int]]) -> tuple[int, ...]:
+        """The statements (indices) that can fire when the input predicates with facts are those
+        of `present` (other predicates in it are ignored): a statement needs each predicate of
+        its plain positive body atoms to have facts or to be derived by a statement that can fire."""
+        key = frozenset(present) & self.inputs
+        found = self._kept.get(key)
+        if found is None:
+            possible = set(key) | self.always
+            chosen = [False] * len(self.statements)
+            grown = True
+            while grown:
+                grown = False
+                for i, needs in enumerate(self.needs):
+                    if not chosen[i] and needs <= possible:
+                        chosen[i] = True
+                        new = self.derives[i] - possible
+                        if new:
+                            possible |= new
+                            grown = True
+            found = self._kept[key] = tuple(i for i, c in enumerate(chosen) if c)
+        return found
+
+
+class Staged:
+    """The host's program in two stages: the carry stage's statements (with the directives), the
+    output stage's, and the probes that tell which output statements can fire on a frame.
+    `kept`: which of the whole KB's statements these are (Inputs.kept; None: all of them)."""
+
+    def __init__(self, statements: Sequence[ast.AST], kept: Iterable[int] | None = None):
+        self.kept = frozenset(range(len(statements)) if kept is None else kept)
         carry, output, self.carry_derived = split(statements)
         self.carry = tuple(carry)
         self.output = tuple(s for s in output if s.ast_type not in _DIRECTIVES)
