@@ -163,15 +163,14 @@ class Inputs:
     A frame without the host's record of its predicates (a plain list of facts) gets every statement."""
 
     def __init__(self, statements: Sequence[ast.AST]):
-        self.statements = tuple(statements)
-        parts = [head_and_body(s) for s in self.statements]
+        parts = [head_and_body(s) for s in statements]
         derived = set().union(*(d for d, _ in parts))
         self.always: set = set()          # predicates a directive makes possible (#external)
-        for s in self.statements:
+        for s in statements:
             if s.ast_type == ast.ASTType.External:
                 self.always |= signatures(s.atom)
         self.derives = [d for d, _ in parts]
-        self.needs = [{sig for sig, _ in positive_patterns(s)} for s in self.statements]
+        self.needs = [{sig for sig, _ in positive_patterns(s)} for s in statements]
         self.inputs = frozenset(set().union(*self.needs) - derived - self.always)
         self._kept: dict[frozenset, tuple[int, ...]] = {}
 
@@ -183,7 +182,7 @@ class Inputs:
         found = self._kept.get(key)
         if found is None:
             possible = set(key) | self.always
-            chosen = [False] * len(self.statements)
+            chosen = [False] * len(self.needs)
             grown = True
             while grown:
                 grown = False
@@ -194,6 +193,8 @@ class Inputs:
                         if new:
                             possible |= new
                             grown = True
+            if len(self._kept) > 64:          # a drive has a handful of sets
+                self._kept.clear()
             found = self._kept[key] = tuple(i for i, c in enumerate(chosen) if c)
         return found
 
