@@ -7,8 +7,9 @@ This tree's host feeds the attentive scene (situ.bench.attentive_records) frame 
 frame's facts are then solved (Reasoner.solve, the offline path: one Control per frame) in
 alternating order, timed with time.process_time:
 
-- `base`: the base tree's KB, every statement ground (facts as a plain list: the host before
-  stages.Inputs did this; facts the base KB does not know are inputs it ignores);
+- `base`: the base tree's KB as its host grounds it: every statement (facts as a plain list) if its
+  host has no stages.Inputs, else without what the frame's inputs cannot make fire; facts the base
+  KB does not know are inputs it ignores;
 - `this-all`: this tree's KB, every statement ground;
 - `this`: this tree's KB as the host grounds it: without the statements that need an input
   predicate the frame has no fact of (stages.Inputs).
@@ -44,7 +45,9 @@ def main() -> None:
     trees = {"base": Path(args.base), "this-all": ROOT, "this": ROOT}
     reasoners = {k: Reasoner(clingo_args, statements=host_statements(False, path=str(p / "kb" / "main.lp")))
                  for k, p in trees.items()}
-    whole = {"base": True, "this-all": True, "this": False}
+    base_prunes = "class Inputs" in (Path(args.base) / "host" / "situ" / "stages.py").read_text() \
+        if (Path(args.base) / "host" / "situ" / "stages.py").exists() else False
+    whole = {"base": not base_prunes, "this-all": True, "this": False}
     assessor = Assessor(source="cost")
     times: dict[str, list[float]] = {k: [] for k in trees}
     k = 0
@@ -66,7 +69,8 @@ def main() -> None:
         m = statistics.median(ts)
         print(f"{args.vehicles:4d} vehicles  {name:8s} {str(trees[name]):24s} median {m:7.2f} ms  ratio {m / base:5.2f}  "
               f"({len(ts)} frames)")
-    print(f"measured: {time.strftime('%Y-%m-%d')}, against: {args.base}")
+    print(f"measured: {time.strftime('%Y-%m-%d')}, against: {args.base} "
+          f"({'as its host grounds it' if base_prunes else 'every statement'})")
 
 
 if __name__ == "__main__":
