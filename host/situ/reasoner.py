@@ -17,6 +17,7 @@ switched off here; the KB's #maximize serves the command line.
 
 from __future__ import annotations
 
+import threading
 import time
 from dataclasses import dataclass, field
 from typing import Sequence
@@ -94,6 +95,9 @@ class Reasoner:
         self.staged = Staged(self.statements)     # every statement: facts without their predicates
         self.inputs = Inputs(self.statements)
         self._staged = {tuple(range(len(self.statements))): self.staged}
+        # the KB's AST nodes are shared by every Control: clingo's are not safe to use from two
+        # threads at once (a Control loaded ahead on one thread while a frame's own loads on another)
+        self._ast = threading.Lock()
         self.statistics = statistics
 
     def staged_for(self, facts) -> Staged:
@@ -106,11 +110,16 @@ class Reasoner:
         kept = self.inputs.kept(present)
         staged = self._staged.get(kept)
         if staged is None:
-            staged = Staged([self.statements[i] for i in kept], kept)
+            with self._ast:
+                staged = Staged([self.statements[i] for i in kept], kept)
             if len(self._staged) > 64:        # a drive has a handful of sets; a long run no more
                 self._staged.clear()
             self._staged[kept] = staged
         return staged
+
+    def _loaded(self, staged: Staged, carry_only: bool, output: Sequence[int] | None) -> Loaded:
+        with self._ast:
+            return Loaded(self.args, staged, carry_only, output)
 
     def load(self, carry_only: bool = False, output: Sequence[int] | None = None, like=None) -> Loaded:
         """A Control with the KB, for one frame (solve(loaded=...)); thread-safe, so it can be
@@ -118,7 +127,7 @@ class Reasoner:
         output stage's statements to ground (indices of Staged.output; None: all); like: facts
         whose input predicates decide which statements are left out (staged_for; None: none is).
         A frame whose facts hold a predicate that `like`'s do not gets a Control of its own."""
-        return Loaded(self.args, self.staged_for(like), carry_only, output)
+        return self._loaded(self.staged_for(like), carry_only, output)
 
     def solve(self, facts: Sequence[clingo.Symbol], budget_s: float | None = None,
               loaded: Loaded | None = None, keep: bool = False, carry_only: bool = False,
@@ -136,7 +145,7 @@ class Reasoner:
                 output is None and not carry_only and staged.kept <= loaded.staged.kept):
             loaded = None         # loaded for other predicates (and not a whole program that covers these)
         if loaded is None:        # loaded now: its time counts against the budget
-            loaded = Loaded(self.args, staged, carry_only, output)
+            loaded = self._loaded(staged, carry_only, output)
         staged = loaded.staged
         load_s = loaded.seconds
         theory, ctl = loaded.theory, loaded.control
@@ -197,7 +206,7 @@ class Reasoner:
         `budget_s` (Late otherwise); the model of the whole KB."""
         t0 = time.perf_counter()
         theory, ctl = loaded.theory, loaded.control
-        with ast.ProgramBuilder(ctl) as builder:
+        with self._ast, ast.ProgramBuilder(ctl) as builder:
             builder.add(_OUTPUT_PART)
             loaded.staged.add_output(builder.add, firing)
         ctl.ground([(_OUTPUT_PART.name, [])])
