@@ -174,3 +174,19 @@ def test_the_same_models_check_fails_when_a_statement_that_fires_is_left_out(rea
 def _derives(statement):
     from situ.stages import head_and_body
     return head_and_body(statement)[0]
+
+
+
+def test_a_stream_whose_predicates_change_every_frame_has_the_bytes_of_feed(handmade_records):
+    """The chime (audio/2) on every other frame: each frame with it brings a predicate the Control
+    loaded ahead (for the frame before) lacks, so it loads its own; each frame without it grounds in
+    the Control loaded for more. (That load runs on the reasoning thread while the drain thread loads
+    the next one: Reasoner._ast keeps them from using the KB's AST at once; without it clingo crashed
+    in program_builder_add in about 1 run in 3 of test_mirrors.py's first test.)"""
+    records = [dict(r) for r in handmade_records[:61]]
+    for k, record in enumerate(records[1:]):
+        record["audio_signal"] = True if k % 2 else None
+    config = Config(workers=1)
+    fed = [a.to_json() for a in map(Assessor(source="x.jsonl", config=config).feed, records) if a is not None]
+    streamed = [text for _, a, text in Assessor(source="x.jsonl", config=config).stream(records) if a is not None]
+    assert streamed == fed
